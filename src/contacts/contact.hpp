@@ -1,0 +1,40 @@
+// One contact of the contact problem: its frame, gap, diagonal Delassus block and impulses.
+//
+// Bodies are numbered 0..N−1 for the disks and N + w for wall w (Wall enum); a wall is an
+// immovable body with 1/m = 0 and no lever arm. Disk–disk contacts have a < b; disk–wall
+// contacts have a = the wall, b = the disk. The normal n points from a to b, t = (−n_y, n_x).
+// Kinematics (SPEC §2.2), relative velocity of b with respect to a at the contact point:
+//   u_n = (v_b − v_a)·n,   u_t = (v_b − v_a)·t − r_a ω_a − r_b ω_b.
+// An impulse (R_n, R_t) acts on b as R_n n + R_t t and on a as its opposite; both get the torque
+// −r R_t with their own lever arm r. Diagonal block of W = H M⁻¹ Hᵀ:
+//   W_nn = 1/m_a + 1/m_b,   W_tt = W_nn + r_a²/I_a + r_b²/I_b,   W_nt = 0.
+#pragma once
+
+#include <cstdint>
+
+namespace unjam {
+
+enum class ContactStatus : std::uint8_t { open = 0, stick = 1, slide = 2 };
+
+struct Contact {
+  std::int32_t a = 0, b = 0;  // body indices (see above)
+  double nx = 0, ny = 0;      // unit normal a → b
+  double ra = 0, rb = 0;      // lever arms [m]: the radii, 0 for a wall
+  double ca = 0, cb = 0;      // r/I of each body [1/(kg m)], 0 for a wall
+  double gap = 0;             // g_m at the predicted configuration [m], < 0 is an overlap
+  double mu = 0;              // Coulomb coefficient
+  double inv_w_nn = 0;        // 1/W_nn [kg/m]
+  double inv_w_tt = 0;        // 1/W_tt [kg/m]
+  double rn = 0, rt = 0;      // impulses [N s/m] (force × h, per unit thickness)
+  ContactStatus status = ContactStatus::open;
+
+  double w_nn() const { return 1.0 / inv_w_nn; }
+  double w_tt() const { return 1.0 / inv_w_tt; }
+};
+
+// Lexicographic order on (a, b): the order contacts are detected, solved and matched in.
+inline bool pair_less(const Contact& p, const Contact& q) {
+  return p.a != q.a ? p.a < q.a : p.b < q.b;
+}
+
+}  // namespace unjam

@@ -1,0 +1,16 @@
+// Warm start: a contact that existed at the previous step (same pair of bodies) starts the solver
+// from the impulses it had then; a new contact starts from zero.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "contact.hpp"
+
+namespace unjam {
+
+// Copies rn, rt and status from `previous` to the contacts of `current` with the same (a, b).
+// Both lists must be sorted by pair_less. Returns the number of contacts matched.
+std::size_t warm_start(std::span<const Contact> previous, std::span<Contact> current);
+
+}  // namespace unjam

@@ -1,0 +1,93 @@
+#include "moreau_jean.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "rng.hpp"
+#include "warm_start.hpp"
+
+namespace unjam {
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+void MoreauJean::predict(const World& w, const StepSettings& s) {
+  const Disks& d = w.disks;
+  const std::size_t n = d.size();
+  const Vec2 g = w.gravity_vector();
+  problem_.h = s.h;
+  problem_.bodies.resize(n + kWallCount);
+  xm_.resize(n);
+  ym_.resize(n);
+  phim_.resize(n);
+  const double predict_h = (1.0 - s.theta) * s.h;
+  for (std::size_t i = 0; i < n; ++i) {
+    problem_.bodies[i] = {d.vx[i] + s.h * g.x, d.vy[i] + s.h * g.y, d.w[i], d.inv_m[i]};
+    xm_[i] = d.x[i] + predict_h * d.vx[i];
+    ym_[i] = d.y[i] + predict_h * d.vy[i];
+    phim_[i] = d.phi[i] + predict_h * d.w[i];
+  }
+  for (int k = 0; k < kWallCount; ++k) problem_.bodies[n + k] = BodyVelocity{};
+}
+
+void MoreauJean::integrate(World& w, const StepSettings& s) const {
+  Disks& d = w.disks;
+  const double correct_h = s.theta * s.h;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const BodyVelocity& v = problem_.bodies[i];
+    d.vx[i] = v.vx;
+    d.vy[i] = v.vy;
+    d.w[i] = v.w;
+    d.x[i] = xm_[i] + correct_h * v.vx;
+    d.y[i] = ym_[i] + correct_h * v.vy;
+    d.phi[i] = phim_[i] + correct_h * v.w;
+  }
+  ++w.step;
+  w.time += s.h;
+}
+
+StepStats MoreauJean::step(World& w, const StepSettings& s) {
+  StepStats stats;
+  auto lap = [&stats, t = Clock::now()](Stage stage) mutable {
+    const auto now = Clock::now();
+    stats.stage_seconds[static_cast<int>(stage)] = std::chrono::duration<double>(now - t).count();
+    t = now;
+  };
+  predict(w, s);
+  lap(Stage::predict);
+  detect_contacts(w.disks, xm_, ym_, w.box, s.detection, broad_phase_, problem_.contacts);
+  lap(Stage::detect);
+  stats.warm_started = warm_start(w.contacts, problem_.contacts);
+  stats.contacts = problem_.contacts.size();
+  if (capture_) captured_ = problem_;
+  capture_ = false;
+  lap(Stage::warm_start);
+  SolverSettings solver = s.solver;
+  solver.shuffle_seed = mix_seed(s.solver.shuffle_seed, static_cast<std::uint64_t>(w.step));
+  stats.solve = solve_contacts(problem_, solver);
+  lap(Stage::solve);
+  integrate(w, s);
+  w.contacts.swap(problem_.contacts);
+  stats.max_overlap = max_overlap(w);
+  lap(Stage::integrate);
+  return stats;
+}
+
+double max_overlap(const World& w) {
+  const Disks& d = w.disks;
+  const auto n = static_cast<std::int32_t>(d.size());
+  double worst = 0.0;
+  for (const Contact& c : w.contacts) {
+    double gap;
+    if (c.a < n) {
+      gap = std::hypot(d.x[c.b] - d.x[c.a], d.y[c.b] - d.y[c.a]) - d.r[c.a] - d.r[c.b];
+    } else {
+      gap = w.box.distance(static_cast<Wall>(c.a - n), d.centre(c.b)) - d.r[c.b];
+    }
+    worst = std::max(worst, -gap);
+  }
+  return worst;
+}
+
+}  // namespace unjam

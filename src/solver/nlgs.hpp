@@ -1,0 +1,58 @@
+// Non-linear Gauss–Seidel (SPEC §2.4): sweeps over the contacts in a fixed order, each contact
+// solved exactly by the local law with all others frozen, until LMGC90's norms say converged.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "contact_problem.hpp"
+
+namespace unjam {
+
+enum class ConvergenceNorm { quad, maxm, qm16 };
+
+struct SolverSettings {
+  ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
+  double tol = 1.666e-4;                         // tolerance of the norms [-]
+  int check_every = 10;                          // sweeps between two convergence checks
+  int max_sweeps = 10000;                        // sweep cap per step
+  double relaxation = 1.0;                       // ω: R ← ω R_local + (1 − ω) R
+  bool shuffle = false;                          // sweep in a seeded random order
+  std::uint64_t shuffle_seed = 0;                // seed of that order
+  bool strict = false;                           // throw SolverNotConverged at the cap
+};
+
+// LMGC90's norms, already divided by tol: converged when below 1 (or 16.666).
+struct ConvergenceNorms {
+  double mean_dvor = 0, quad_dv = 0, quad_dvr = 0, maxm_dv = 0, maxm_dvr = 0;
+  int active = 0;  // n: contacts with R̄ ≠ 0
+};
+
+struct SolveStats {
+  int sweeps = 0;       // updating sweeps
+  int checks = 0;       // convergence check passes
+  bool converged = false;
+  ConvergenceNorms norms;
+  int open = 0, stick = 0, slide = 0;
+  double sweep_seconds = 0;  // time in updating sweeps
+  double check_seconds = 0;  // time in check passes
+};
+
+class SolverNotConverged : public std::runtime_error {
+ public:
+  explicit SolverNotConverged(const std::string& what) : std::runtime_error(what) {}
+};
+
+// "quad": |MeanDVoR|, QuadDV, QuadDVR < 1; "maxm": MaxmDV, MaxmDVR < 1; "qm16" (LMGC90's QM/16):
+// the quad norms < 1 and the max norms < 16.666.
+bool is_converged(const ConvergenceNorms& norms, ConvergenceNorm criterion);
+
+// One check pass: re-solves every contact without updating anything and evaluates the norms.
+ConvergenceNorms convergence_norms(const ContactProblem& problem, double tol);
+
+// Solves the problem in place: bodies get their final velocities, contacts their impulses and
+// statuses. Throws SolverNotConverged in strict mode when the sweep cap is reached.
+SolveStats solve_contacts(ContactProblem& problem, const SolverSettings& settings);
+
+}  // namespace unjam
