@@ -1,0 +1,3 @@
+add_library(unjam_measure surface.cpp energy.cpp)
+target_include_directories(unjam_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(unjam_measure PUBLIC unjam_contacts)
