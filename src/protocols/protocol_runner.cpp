@@ -1,0 +1,146 @@
+#include "protocol_runner.hpp"
+
+#include <cmath>
+
+#include "energy.hpp"
+#include "surface.hpp"
+
+namespace unjam {
+
+ProtocolRunner::ProtocolRunner(std::vector<Segment> segments, DetectorSettings detector,
+                               MeasureSettings measure)
+    : segments_(std::move(segments)), detector_(detector), measure_(measure) {
+  state_.done = segments_.empty();
+}
+
+bool ProtocolRunner::prepare_step(World& world) {
+  while (!state_.done) {
+    if (state_.segment_step < 0) begin_segment(world);
+    const Segment& seg = segments_[state_.segment];
+    if (!segment_over(seg, world)) {
+      world.tilt_deg = next_angle(seg, world);
+      ++state_.segment_step;
+      return true;
+    }
+    end_segment();
+  }
+  return false;
+}
+
+void ProtocolRunner::after_step(const World& world) {
+  if (state_.done || state_.segment_step < 0) return;
+  const Segment& seg = segments_[state_.segment];
+  const double ek = kinetic_energy_per_grain(world.disks, world.gravity);
+  if (seg.kind == SegmentKind::settle) {
+    state_.calm_steps = ek < detector_.settle_energy ? state_.calm_steps + 1 : 0;
+    state_.at_rest = state_.calm_steps >= detector_.settle_steps;
+  }
+  if (seg.kind == SegmentKind::avalanche) watch_avalanche(world, ek);
+  state_.ek_previous = ek;
+}
+
+SampleLabels ProtocolRunner::labels(const World& world) const {
+  const int segment = std::min(state_.segment, static_cast<int>(segments_.size()) - 1);
+  const SegmentKind kind = segments_.empty() ? SegmentKind::hold : segments_[segment].kind;
+  Branch branch = Branch::hold;
+  const bool rotating = kind == SegmentKind::rotate ||
+                        (kind == SegmentKind::avalanche && !state_.avalanching);
+  if (rotating && !state_.done) {
+    // Loading while |θ_g| grows: moving in the direction of θ_g's sign (or away from 0).
+    const double theta = world.tilt_deg;
+    const bool away = theta == 0.0 || (theta > 0) == (state_.last_direction > 0);
+    branch = away ? Branch::loading : Branch::unloading;
+  }
+  // The first loading is cycle 0; each later pair of reversals starts a new cycle.
+  return {segment, branch, (state_.reversals + 1) / 2};
+}
+
+void ProtocolRunner::begin_segment(const World& world) {
+  state_.segment_step = 0;
+  state_.segment_start_deg = world.tilt_deg;
+  state_.avalanching = false;
+  state_.at_rest = false;
+  state_.calm_steps = 0;
+  const Segment& seg = segments_[state_.segment];
+  int direction = 0;
+  if (seg.kind == SegmentKind::rotate && seg.target_deg != world.tilt_deg)
+    direction = seg.target_deg > world.tilt_deg ? 1 : -1;
+  if (seg.kind == SegmentKind::avalanche) direction = 1;
+  if (direction != 0) {
+    if (state_.last_direction != 0 && direction != state_.last_direction) ++state_.reversals;
+    state_.last_direction = direction;
+  }
+  const FreeSurface surface = free_surface(world.disks, world.box, measure_);
+  state_.surface_disks.clear();
+  state_.surface_x0.clear();
+  state_.surface_y0.clear();
+  for (std::int32_t i : surface.top_disk) {
+    if (i < 0) continue;
+    state_.surface_disks.push_back(i);
+    state_.surface_x0.push_back(world.disks.x[i]);
+    state_.surface_y0.push_back(world.disks.y[i]);
+  }
+}
+
+void ProtocolRunner::end_segment() {
+  ++state_.segment;
+  state_.segment_step = -1;
+  if (state_.segment >= static_cast<int>(segments_.size())) state_.done = true;
+}
+
+bool ProtocolRunner::segment_over(const Segment& seg, const World& world) const {
+  switch (seg.kind) {
+    case SegmentKind::rotate: return world.tilt_deg == seg.target_deg;
+    case SegmentKind::hold: return state_.segment_step >= seg.steps;
+    case SegmentKind::settle:
+      return state_.at_rest || (seg.steps > 0 && state_.segment_step >= seg.steps);
+    case SegmentKind::avalanche:
+      return state_.at_rest;
+  }
+  return true;
+}
+
+// θ_g for the next step. A rotation's angle after k steps is computed from k, not accumulated,
+// so every pile follows exactly the same θ_g(t) and the last step lands on the target.
+double ProtocolRunner::next_angle(const Segment& seg, const World& world) const {
+  const double k = static_cast<double>(state_.segment_step + 1);
+  const double start = state_.segment_start_deg;
+  if (seg.kind == SegmentKind::rotate) {
+    const double span = seg.target_deg - start, travelled = seg.rate_deg_per_step * k;
+    return std::abs(span) <= travelled ? seg.target_deg : start + std::copysign(travelled, span);
+  }
+  if (seg.kind == SegmentKind::avalanche && !state_.avalanching)
+    return start + seg.rate_deg_per_step * k;
+  return world.tilt_deg;
+}
+
+// Onset (SPEC §4): E_k above the threshold and still rising, or the surface grains moved by more
+// than avalanche_displacement·d̄ on average since the segment began. Rest: E_k below rest_energy.
+void ProtocolRunner::watch_avalanche(const World& world, double ek) {
+  if (!state_.avalanching) {
+    const bool energetic = ek > detector_.avalanche_energy && ek > state_.ek_previous;
+    if (energetic || surface_moved(world)) {
+      state_.avalanching = true;
+      state_.theta_a = world.tilt_deg;
+      state_.onset_step = world.step;
+    }
+    return;
+  }
+  if (ek < detector_.rest_energy) {
+    state_.at_rest = true;
+    state_.theta_r = world.tilt_deg - free_surface(world.disks, world.box, measure_).slope_deg;
+  }
+}
+
+bool ProtocolRunner::surface_moved(const World& world) const {
+  const std::size_t n = state_.surface_disks.size();
+  if (n == 0) return false;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t i = state_.surface_disks[k];
+    sum += std::hypot(world.disks.x[i] - state_.surface_x0[k], world.disks.y[i] - state_.surface_y0[k]);
+  }
+  return sum / n > detector_.avalanche_displacement * world.disks.mean_diameter();
+}
+
+}  // namespace unjam
