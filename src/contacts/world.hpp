@@ -24,4 +24,9 @@ struct World {
   Vec2 gravity_vector() const;
 };
 
+// FNV-1a hash of the exact bits of everything the next step depends on: the disk arrays, the
+// box, gravity, step, time and the contacts with their frames and impulses. Equal hashes mean
+// bit-identical states (up to collisions); used by determinism tests and checkpoints.
+std::uint64_t state_hash(const World& world);
+
 }  // namespace unjam
