@@ -16,6 +16,7 @@ struct DepositionSettings {
   double box_length = 120;            // L [mean diameters]
   double column_fraction = 0.35;      // solid fraction of the loose column the disks start in
   std::uint64_t seed = 0;             // seed of the placement
+  std::int64_t max_steps = 400000;    // cap of the settling [steps]
 };
 
 // The disks at rest in a column of width L above the floor, placed by seeded random sequential

@@ -9,6 +9,7 @@ Segment rotate(double target, double rate) { return {SegmentKind::rotate, target
 
 std::vector<Segment> build_segments(const ProtocolSettings& s) {
   const double rate = s.rate_deg_per_step;
+  if (s.preset == "deposit") return {};  // the pile's own settling only
   if (s.preset == "tilt") return {{SegmentKind::avalanche, 0.0, rate, 0}};
   if (s.preset == "relax")
     return {rotate(s.theta_stop, rate), {SegmentKind::hold, 0.0, 0.0, s.hold_steps}};

@@ -25,7 +25,7 @@ struct Segment {
 enum class Branch : int { hold = 0, loading = 1, unloading = -1 };
 
 struct ProtocolSettings {
-  std::string preset = "cycle";     // tilt | cycle | relax | custom
+  std::string preset = "cycle";     // tilt | cycle | relax | custom | deposit (settle only)
   double rate_deg_per_step = 0.001; // tilt rate [°/step]
   double theta_rev = 18.0;          // cycle: reversal angle θ_rev [°]
   int cycles = 2;                   // cycle: number of cycles

@@ -1,0 +1,18 @@
+// The subcommands of the `unjam` program, each registering itself on the CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace unjam::cli {
+
+// Exit codes: 0 done, 1 failure, 2 bad input (configuration, arguments), 75 interrupted and
+// resumable (unjam resume DIR).
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+void add_config_command(CLI::App& app);
+void add_run_commands(CLI::App& app);  // deposit, run, resume
+void add_inspect_command(CLI::App& app);
+void add_measure_command(CLI::App& app);
+
+}  // namespace unjam::cli

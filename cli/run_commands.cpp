@@ -1,0 +1,87 @@
+// unjam config | deposit | run | resume.
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "commands.hpp"
+#include "interrupt.hpp"
+#include "run.hpp"
+
+namespace unjam::cli {
+namespace {
+
+[[noreturn]] void exit_with(const RunOutcome& outcome) {
+  switch (outcome.status) {
+    case RunStatus::already_complete:
+      fmt::print(stderr, "already complete: nothing to do\n");
+      std::exit(0);
+    case RunStatus::interrupted:
+      fmt::print(stderr, "interrupted at step {}: resume with `unjam resume DIR`\n", outcome.steps);
+      std::exit(kExitResumable);
+    case RunStatus::complete:
+      fmt::print("complete: {} steps, hash {:016x}", outcome.steps, outcome.hash);
+      if (!std::isnan(outcome.theta_a)) fmt::print(", θa {:.3f}°", outcome.theta_a);
+      if (!std::isnan(outcome.theta_r)) fmt::print(", θr {:.3f}°", outcome.theta_r);
+      if (outcome.unconverged_steps) fmt::print(", {} unconverged steps", outcome.unconverged_steps);
+      fmt::print("\n");
+      std::exit(0);
+  }
+  std::exit(kExitFailure);
+}
+
+struct RunArgs {
+  std::string config, out;
+  bool force = false, quiet = false;
+};
+
+void add_run_like(CLI::App& app, const char* name, const char* help, bool deposit_only) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->add_option("CONFIG", args->config, "run configuration (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->out, "run directory (default: runs/NAME)");
+  cmd->add_flag("--force", args->force, "replace an existing run directory");
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress or warnings on the terminal");
+  cmd->callback([args, deposit_only] {
+    RunConfig config = load_config(args->config);
+    if (deposit_only) {
+      config.protocol.preset = "deposit";
+      config.pile_file.clear();
+    }
+    const std::string dir = args->out.empty() ? "runs/" + config.name : args->out;
+    const RunOptions options{args->force, args->quiet};
+    create_run(config, dir, options);
+    install_interrupt_handlers();
+    exit_with(execute_run(dir, options));
+  });
+}
+
+}  // namespace
+
+void add_config_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("config", "print or check a configuration");
+  auto defaults = std::make_shared<bool>(false);
+  auto check = std::make_shared<std::string>();
+  cmd->add_flag("--defaults", *defaults, "print the complete default configuration, with comments");
+  cmd->add_option("--check", *check, "check a configuration file and print it resolved");
+  cmd->callback([defaults, check] {
+    if (*defaults) fmt::print("{}", default_config_toml());
+    if (!check->empty()) fmt::print("{}", resolved_config_toml(load_config(*check)));
+    if (!*defaults && check->empty()) throw CLI::CallForHelp();
+  });
+}
+
+void add_run_commands(CLI::App& app) {
+  add_run_like(app, "deposit", "deposit a pile (SPEC §3): DIR/pile.h5 is its final state", true);
+  add_run_like(app, "run", "run a configuration: deposit or load the pile, then its protocol", false);
+  auto dir = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
+  cmd->add_option("DIR", *dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  cmd->add_flag("-q,--quiet", *quiet, "no progress or warnings on the terminal");
+  cmd->callback([dir, quiet] {
+    install_interrupt_handlers();
+    exit_with(execute_run(*dir, RunOptions{false, *quiet}));
+  });
+}
+
+}  // namespace unjam::cli

@@ -1,0 +1,22 @@
+#include "interrupt.hpp"
+
+#include <csignal>
+
+namespace unjam {
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+}  // namespace
+
+void install_interrupt_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool interrupt_requested() { return g_signal != 0; }
+int interrupt_signal() { return g_signal; }
+
+}  // namespace unjam

@@ -1,0 +1,63 @@
+#include "run.hpp"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+#include "atomic_file.hpp"
+#include "run_files.hpp"
+#include "run_loop.hpp"
+
+namespace unjam {
+namespace {
+
+// One logger per run (not the global registry), so runs in threads of one process keep apart.
+std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
+  std::vector<spdlog::sink_ptr> sinks;
+  sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(paths.log().string()));
+  if (!quiet) {
+    auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    console->set_level(spdlog::level::warn);
+    sinks.push_back(console);
+  }
+  auto log = std::make_shared<spdlog::logger>(paths.dir.string(), sinks.begin(), sinks.end());
+  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
+  log->flush_on(spdlog::level::info);
+  return log;
+}
+
+bool summary_says_complete(const RunPaths& paths) {
+  std::ifstream in(paths.summary());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("\"status\": \"complete\"") != std::string::npos;
+}
+
+}  // namespace
+
+void create_run(const RunConfig& config, const std::filesystem::path& dir, const RunOptions& options) {
+  validate(config);
+  if (std::filesystem::exists(dir)) {
+    if (!options.force)
+      throw IoError("run directory " + dir.string() +
+                    " exists: pass --force to replace it, or `unjam resume " + dir.string() + "`");
+    std::filesystem::remove_all(dir);
+  }
+  std::filesystem::create_directories(dir);
+  const RunPaths paths(dir);
+  write_file_atomically(paths.config(), resolved_config_toml(config));
+  write_provenance(paths, config);
+}
+
+RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& options) {
+  const RunPaths paths(dir);
+  if (!std::filesystem::exists(paths.config()))
+    throw IoError("not a run directory (no config.toml): " + dir.string());
+  if (summary_says_complete(paths)) return {RunStatus::already_complete};
+  RunLoop loop(load_config(paths.config()), paths, options, run_logger(paths, options.quiet));
+  loop.start();
+  return loop.run();
+}
+
+}  // namespace unjam

@@ -1,0 +1,39 @@
+// A run: one pile through one protocol, in its own directory (SPEC §8). `create` makes the
+// directory with the resolved configuration and provenance; `execute` starts the run or, when
+// the directory holds a checkpoint, resumes it, so an interrupted run continues to the same
+// bytes as an uninterrupted one.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "run_config.hpp"
+
+namespace unjam {
+
+enum class RunStatus { complete, interrupted, already_complete };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::complete;
+  std::int64_t steps = 0;
+  std::uint64_t hash = 0;  // state_hash of the final world
+  double theta_a = std::numeric_limits<double>::quiet_NaN();
+  double theta_r = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t unconverged_steps = 0;
+};
+
+struct RunOptions {
+  bool force = false;     // replace an existing directory
+  bool quiet = false;     // no progress on stderr
+};
+
+// Makes `dir` with config.toml (every value written out) and provenance.json. Refuses an
+// existing directory unless options.force.
+void create_run(const RunConfig& config, const std::filesystem::path& dir, const RunOptions& options);
+
+// Runs (or resumes) the run in `dir` to its end or to an interrupt (SIGINT/SIGTERM).
+RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& options);
+
+}  // namespace unjam

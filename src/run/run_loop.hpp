@@ -1,0 +1,57 @@
+// The loop of one run: protocol → step → detectors → sample → snapshot → checkpoint → progress,
+// until the protocol ends or an interrupt arrives.
+#pragma once
+
+#include <spdlog/logger.h>
+
+#include <memory>
+#include <optional>
+
+#include "moreau_jean.hpp"
+#include "protocol_runner.hpp"
+#include "run.hpp"
+#include "run_paths.hpp"
+#include "run_state.hpp"
+#include "sample.hpp"
+#include "series_writer.hpp"
+
+namespace unjam {
+
+class RunLoop {
+ public:
+  RunLoop(RunConfig config, RunPaths paths, RunOptions options,
+          std::shared_ptr<spdlog::logger> log);
+  // Starts from the pile (a placement to settle, or a pile file), or from the newest valid
+  // checkpoint if there is one.
+  void start();
+  RunOutcome run();
+
+ private:
+  void start_fresh();
+  void resume_from_checkpoint();
+  void take_reference_if_due();
+  void write_sample(const StepStats* stats);
+  void write_timing(const StepStats* stats);
+  void snapshot_if_due();
+  void write_snapshot(const std::string& stem);
+  void write_checkpoint();
+  void finish(RunOutcome& outcome);
+  std::int64_t expected_steps() const;
+
+  RunConfig config_;
+  RunPaths paths_;
+  RunOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+  World world_;
+  MoreauJean stepper_;
+  ProtocolRunner protocol_;
+  RunState state_;
+  std::optional<SeriesWriter> series_, timing_;
+  double wall_start_ = 0;  // steady clock [s] at start, for timing.csv
+};
+
+// The protocol of a run: a settle segment first when it deposits its own pile, then the
+// segments of its protocol preset.
+std::vector<Segment> run_segments(const RunConfig& config);
+
+}  // namespace unjam

@@ -1,0 +1,97 @@
+#include "run_state.hpp"
+
+#include "byte_stream.hpp"
+
+namespace unjam {
+namespace {
+constexpr std::uint32_t kRunStateVersion = 1;
+
+void put_protocol(ByteWriter& w, const ProtocolState& p) {
+  w.put(p.segment);
+  w.put(p.segment_step);
+  w.put(p.segment_start_deg);
+  w.put(p.reversals);
+  w.put(p.last_direction);
+  w.put(p.avalanching);
+  w.put(p.at_rest);
+  w.put(p.calm_steps);
+  w.put(p.ek_previous);
+  w.put(p.theta_a);
+  w.put(p.theta_r);
+  w.put(p.onset_step);
+  w.put_vector(p.surface_disks);
+  w.put_vector(p.surface_x0);
+  w.put_vector(p.surface_y0);
+  w.put(p.done);
+}
+
+ProtocolState get_protocol(ByteReader& r) {
+  ProtocolState p;
+  p.segment = r.get<int>();
+  p.segment_step = r.get<std::int64_t>();
+  p.segment_start_deg = r.get<double>();
+  p.reversals = r.get<int>();
+  p.last_direction = r.get<int>();
+  p.avalanching = r.get<bool>();
+  p.at_rest = r.get<bool>();
+  p.calm_steps = r.get<std::int64_t>();
+  p.ek_previous = r.get<double>();
+  p.theta_a = r.get<double>();
+  p.theta_r = r.get<double>();
+  p.onset_step = r.get<std::int64_t>();
+  p.surface_disks = r.get_vector<std::int32_t>();
+  p.surface_x0 = r.get_vector<double>();
+  p.surface_y0 = r.get_vector<double>();
+  p.done = r.get<bool>();
+  return p;
+}
+}  // namespace
+
+std::vector<std::uint8_t> encode_run_state(const RunState& s) {
+  ByteWriter w;
+  w.put(kRunStateVersion);
+  put_protocol(w, s.protocol);
+  w.put(s.series_bytes);
+  w.put(s.timing_bytes);
+  w.put(s.reference_taken);
+  w.put(s.volume0);
+  w.put(s.previous_tilt);
+  w.put<std::uint64_t>(s.snapshots.size());
+  for (const SnapshotEntry& e : s.snapshots) {
+    w.put(e.step);
+    w.put(e.time);
+    w.put(e.tilt_deg);
+    w.put_string(e.stem);
+  }
+  w.put(s.unconverged_steps);
+  w.put(s.max_overlap);
+  return w.take();
+}
+
+RunState decode_run_state(const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes);
+  if (r.get<std::uint32_t>() != kRunStateVersion)
+    throw ByteStreamError("run state: unknown version");
+  RunState s;
+  s.protocol = get_protocol(r);
+  s.series_bytes = r.get<std::uint64_t>();
+  s.timing_bytes = r.get<std::uint64_t>();
+  s.reference_taken = r.get<bool>();
+  s.volume0 = r.get<double>();
+  s.previous_tilt = r.get<double>();
+  const auto n = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    SnapshotEntry e;
+    e.step = r.get<std::int64_t>();
+    e.time = r.get<double>();
+    e.tilt_deg = r.get<double>();
+    e.stem = r.get_string();
+    s.snapshots.push_back(e);
+  }
+  s.unconverged_steps = r.get<std::int64_t>();
+  s.max_overlap = r.get<double>();
+  if (!r.at_end()) throw ByteStreamError("run state: trailing bytes");
+  return s;
+}
+
+}  // namespace unjam
