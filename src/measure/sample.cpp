@@ -1,0 +1,131 @@
+#include "sample.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string_view>
+
+#include "coordination.hpp"
+#include "correlation_length.hpp"
+#include "critical_fraction.hpp"
+#include "energy.hpp"
+#include "networks.hpp"
+
+namespace unjam {
+namespace {
+
+constexpr std::array<std::string_view, 38> kColumns = {"theta",
+                                                       "surface_slope",
+                                                       "nu",
+                                                       "nu_wall",
+                                                       "rc",
+                                                       "sigma_xx",
+                                                       "sigma_yy",
+                                                       "sigma_xy",
+                                                       "sigma_n",
+                                                       "sigma_t",
+                                                       "stress_ratio",
+                                                       "psi",
+                                                       "fabric_xx",
+                                                       "fabric_yy",
+                                                       "fabric_xy",
+                                                       "lambda",
+                                                       "phi",
+                                                       "strong_fraction",
+                                                       "stress_ratio_s",
+                                                       "psi_s",
+                                                       "phi_s",
+                                                       "lambda_s",
+                                                       "stress_ratio_w",
+                                                       "psi_w",
+                                                       "phi_w",
+                                                       "lambda_w",
+                                                       "volume",
+                                                       "eps_v",
+                                                       "c_window",
+                                                       "ek",
+                                                       "z",
+                                                       "z_norattlers",
+                                                       "wall_bottom_fx",
+                                                       "wall_bottom_fy",
+                                                       "wall_left_fx",
+                                                       "wall_left_fy",
+                                                       "wall_right_fx",
+                                                       "wall_right_fy"};
+
+// Appends values in column order; the name of each value is checked against kColumns, so the
+// names and the values cannot drift apart.
+struct Row {
+  std::vector<double> values;
+  void put(std::string_view name, double v) {
+    if (values.size() >= kColumns.size() || kColumns[values.size()] != name)
+      throw std::logic_error("sample column out of order: " + std::string(name));
+    values.push_back(v);
+  }
+};
+
+void put_network(Row& row, const NetworkObservables& o, std::string_view suffix) {
+  row.put(std::string("stress_ratio") += suffix, o.surface.ratio);
+  row.put(std::string("psi") += suffix, o.surface.psi_deg);
+  row.put(std::string("phi") += suffix, o.fabric_deg);
+  row.put(std::string("lambda") += suffix, o.anisotropy);
+}
+
+}  // namespace
+
+SampleReference sample_reference(const World& w, const MeasureSettings& s) {
+  const FreeSurface surface = free_surface(w.disks, w.box, s);
+  return {pile_volume(surface, w.box), interior_window(surface, w.box, w.disks.mean_diameter(), s)};
+}
+
+std::vector<std::string> sample_column_names() {
+  return {kColumns.begin(), kColumns.end()};
+}
+
+std::vector<double> measure_sample(const World& w, double h, const MeasureSettings& s,
+                                   const SampleReference& ref) {
+  const FreeSurface surface = free_surface(w.disks, w.box, s);
+  const Vec2 n_s = surface_normal(surface);
+  const double volume = pile_volume(surface, w.box);
+  const NetworkObservables all = network_observables(w, h, volume, n_s);
+  const NetworkSplit split = split_networks(w, surface, s);
+  const Rect window =
+      ref.window.empty() ? interior_window(surface, w.box, w.disks.mean_diameter(), s) : ref.window;
+  Row row;
+  row.values.reserve(kColumns.size());
+  row.put("theta", w.tilt_deg - surface.slope_deg);
+  row.put("surface_slope", surface.slope_deg);
+  row.put("nu", critical_fraction(w));
+  row.put("nu_wall", wall_critical_fraction(w));
+  row.put("rc", correlation_length(w, surface, s));
+  row.put("sigma_xx", all.stress.xx);
+  row.put("sigma_yy", all.stress.yy);
+  row.put("sigma_xy", all.stress.xy);
+  row.put("sigma_n", all.surface.normal);
+  row.put("sigma_t", all.surface.shear);
+  row.put("stress_ratio", all.surface.ratio);
+  row.put("psi", all.surface.psi_deg);
+  row.put("fabric_xx", all.fabric.xx);
+  row.put("fabric_yy", all.fabric.yy);
+  row.put("fabric_xy", all.fabric.xy);
+  row.put("lambda", all.anisotropy);
+  row.put("phi", all.fabric_deg);
+  row.put("strong_fraction", split.strong_fraction);
+  put_network(row, network_observables(w, h, volume, n_s, split.strong), "_s");
+  put_network(row, network_observables(w, h, volume, n_s, split.weak), "_w");
+  row.put("volume", volume);
+  row.put("eps_v", volumetric_strain(volume, ref.volume0));
+  row.put("c_window", solid_fraction(w.disks, window));
+  row.put("ek", kinetic_energy_per_grain(w.disks, w.gravity));
+  row.put("z", coordination_number(w));
+  row.put("z_norattlers", coordination_number_without_rattlers(w));
+  const std::array<Vec2, kWallCount> walls = wall_forces(w, h);
+  for (Wall wall : kWalls) {
+    static constexpr std::array<std::string_view, kWallCount> kName = {"bottom", "left", "right"};
+    const std::string prefix = "wall_" + std::string(kName[static_cast<int>(wall)]);
+    row.put(prefix + "_fx", walls[static_cast<int>(wall)].x);
+    row.put(prefix + "_fy", walls[static_cast<int>(wall)].y);
+  }
+  return row.values;
+}
+
+}  // namespace unjam
