@@ -1,0 +1,185 @@
+"""Load the output directories of the C++ program (SPEC §8).
+
+A run directory holds config.toml, provenance.json, log.txt, series.csv (one row per sample),
+summary.json and snapshots/. An ensemble directory holds ensemble.json, listing its runs as
+{"name", "pile", "protocol", "dir"} with dir relative to the ensemble directory.
+"""
+
+import csv
+import json
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Cell texts read as booleans or missing values (the converged flag may be written either way).
+_TRUE = ("true", "yes")
+_FALSE = ("false", "no")
+_MISSING = ("", "nan", "null", "none", "n/a")
+
+
+@dataclass
+class Run:
+    """One run: a pile under one protocol."""
+
+    dir: str
+    series: dict  # column name -> 1-D float64 array, one entry per sample
+    summary: dict  # summary.json
+    config_text: str  # config.toml as written by the run
+    config: dict = field(default_factory=dict)  # config.toml parsed ({} if unreadable)
+
+    @property
+    def name(self):
+        return self.summary.get("name", os.path.basename(self.dir))
+
+    @property
+    def protocol(self):
+        return self.summary.get("protocol", "")
+
+    @property
+    def pile(self):
+        return int(self.summary.get("pile", -1))
+
+    @property
+    def status(self):
+        return self.summary.get("status", "")
+
+    def __len__(self):
+        return len(next(iter(self.series.values()))) if self.series else 0
+
+
+@dataclass
+class Ensemble:
+    """The runs of an ensemble directory, grouped by protocol and sorted by pile."""
+
+    dir: str
+    by_protocol: dict  # protocol -> [Run], sorted by pile
+    skipped: list = field(default_factory=list)  # (run name, reason) of runs left out
+
+    def runs(self, protocol):
+        return self.by_protocol.get(protocol, [])
+
+    def piles(self):
+        return sorted({run.pile for runs in self.by_protocol.values() for run in runs})
+
+
+def _cell(text):
+    """A series cell as a float: numbers, true/false as 1/0, empty or nan as NaN."""
+    lowered = text.strip().lower()
+    if lowered in _MISSING:
+        return math.nan
+    if lowered in _TRUE:
+        return 1.0
+    if lowered in _FALSE:
+        return 0.0
+    return float(lowered)
+
+
+def read_series(path):
+    """series.csv as {column: float64 array}.
+
+    A run still being written may end on a partial line: rows with fewer cells than the header
+    are dropped, so the arrays always have equal lengths.
+    """
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))
+    if not rows:
+        return {}
+    header = [name.strip() for name in rows[0]]
+    complete = [row for row in rows[1:] if len(row) == len(header)]
+    values = np.array([[_cell(c) for c in row] for row in complete], dtype=float)
+    values = values.reshape(len(complete), len(header))
+    return {name: values[:, j].copy() for j, name in enumerate(header)}
+
+
+def _read_text(path):
+    if not os.path.exists(path):
+        return ""
+    with open(path) as handle:
+        return handle.read()
+
+
+def load_run(directory):
+    """Load a run directory; missing optional files give empty values."""
+    summary_path = os.path.join(directory, "summary.json")
+    summary = {}
+    if os.path.exists(summary_path):
+        with open(summary_path) as handle:
+            summary = json.load(handle)
+    series_path = os.path.join(directory, "series.csv")
+    series = read_series(series_path) if os.path.exists(series_path) else {}
+    config_text = _read_text(os.path.join(directory, "config.toml"))
+    try:
+        config = tomllib.loads(config_text)
+    except tomllib.TOMLDecodeError:
+        config = {}
+    return Run(dir=directory, series=series, summary=summary, config_text=config_text,
+               config=config)
+
+
+def _listed_runs(directory):
+    """(entry, run directory) of the runs listed in ensemble.json, or found by their
+    summary.json one level down when there is no ensemble.json."""
+    listing = os.path.join(directory, "ensemble.json")
+    if os.path.exists(listing):
+        with open(listing) as handle:
+            entries = json.load(handle)["runs"]
+        return [(e, os.path.join(directory, e["dir"])) for e in entries]
+    found = []
+    for name in sorted(os.listdir(directory)):
+        if os.path.exists(os.path.join(directory, name, "summary.json")):
+            found.append(({}, os.path.join(directory, name)))
+    return found
+
+
+def load_ensemble(directory, include_running=False):
+    """Load an ensemble directory, grouped by protocol.
+
+    Failed runs are always left out; running (unfinished) runs are left out unless
+    include_running, since a shorter run truncates the ensemble curves (aggregate.common_length).
+    ensemble.json's protocol and pile override the run's summary.
+    """
+    by_protocol, skipped = {}, []
+    for entry, run_dir in _listed_runs(directory):
+        run = load_run(run_dir)
+        for key in ("name", "pile", "protocol"):
+            if key in entry:
+                run.summary[key] = entry[key]
+        allowed = ("complete", "running") if include_running else ("complete",)
+        if run.status not in allowed:
+            skipped.append((run.name, f"status {run.status or 'missing'}"))
+        elif len(run) == 0:
+            skipped.append((run.name, "empty series"))
+        else:
+            by_protocol.setdefault(run.protocol, []).append(run)
+    for runs in by_protocol.values():
+        runs.sort(key=lambda r: r.pile)
+    return Ensemble(dir=directory, by_protocol=by_protocol, skipped=skipped)
+
+
+def _find_key(table, key):
+    """The value of `key` in a parsed TOML table or any of its sub-tables (first found)."""
+    if key in table and not isinstance(table[key], dict):
+        return table[key]
+    for value in table.values():
+        if isinstance(value, dict):
+            found = _find_key(value, key)
+            if found is not None:
+                return found
+    return None
+
+
+def pile_geometry(run):
+    """(box length L [d̄], mean diameter d̄ [m]) from the run's config, or None if absent.
+
+    Reads the deposition settings: box_length [d̄], d_min and d_max [m] (SPEC §2), in whatever
+    table of config.toml they are written.
+    """
+    length = _find_key(run.config, "box_length")
+    d_min = _find_key(run.config, "d_min")
+    d_max = _find_key(run.config, "d_max")
+    if None in (length, d_min, d_max):
+        return None
+    return float(length), 0.5 * (float(d_min) + float(d_max))
