@@ -10,6 +10,7 @@ import json
 import math
 import os
 import tomllib
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -81,17 +82,34 @@ def read_series(path):
     """series.csv as {column: float64 array}.
 
     A run still being written may end on a partial line: rows with fewer cells than the header
-    are dropped, so the arrays always have equal lengths.
+    are dropped, so the arrays always have equal lengths. Plain numeric files go through
+    numpy's C parser (a paper-size ensemble has ~10⁸ cells); anything else (true/false, empty
+    cells, a partial row) through the csv module.
     """
     with open(path, newline="") as handle:
-        rows = list(csv.reader(handle))
-    if not rows:
+        header = [name.strip() for name in next(csv.reader(handle), [])]
+    if not header:
         return {}
-    header = [name.strip() for name in rows[0]]
-    complete = [row for row in rows[1:] if len(row) == len(header)]
-    values = np.array([[_cell(c) for c in row] for row in complete], dtype=float)
-    values = values.reshape(len(complete), len(header))
+    try:
+        with warnings.catch_warnings():  # a header-only file is a run that has just started
+            warnings.simplefilter("ignore", UserWarning)
+            values = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, dtype=float)
+        if values.size == 0:
+            values = values.reshape(0, len(header))
+        if values.shape[1] != len(header):
+            raise ValueError("row length differs from the header")
+    except ValueError:
+        values = _read_rows_slowly(path, len(header))
     return {name: values[:, j].copy() for j, name in enumerate(header)}
+
+
+def _read_rows_slowly(path, width):
+    """The data rows of a CSV file with `width` cells per row, cell by cell (see _cell)."""
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))[1:]
+    complete = [row for row in rows if len(row) == width]
+    values = np.array([[_cell(c) for c in row] for row in complete], dtype=float)
+    return values.reshape(len(complete), width)
 
 
 def _read_text(path):
