@@ -23,7 +23,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
-find_package(MPI COMPONENTS CXX)
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

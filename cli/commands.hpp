@@ -14,5 +14,6 @@ void add_config_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // deposit, run, resume
 void add_inspect_command(CLI::App& app);
 void add_measure_command(CLI::App& app);
+void add_ensemble_commands(CLI::App& app);  // ensemble, reproduce
 
 }  // namespace unjam::cli

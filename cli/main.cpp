@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   unjam::cli::add_run_commands(app);
   unjam::cli::add_inspect_command(app);
   unjam::cli::add_measure_command(app);
+  unjam::cli::add_ensemble_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

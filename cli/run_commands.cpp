@@ -47,6 +47,7 @@ void add_run_like(CLI::App& app, const char* name, const char* help, bool deposi
       config.protocol.preset = "deposit";
       config.pile_file.clear();
     }
+    if (!config.pile_file.empty()) config.pile_file = std::filesystem::absolute(config.pile_file).string();
     const std::string dir = args->out.empty() ? "runs/" + config.name : args->out;
     const RunOptions options{args->force, args->quiet};
     create_run(config, dir, options);

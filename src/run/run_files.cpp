@@ -52,7 +52,7 @@ void write_snapshot_files(const RunPaths& paths, const std::string& stem, const 
                           double h, bool picture) {
   write_snapshot(paths.snapshots() / (stem + ".h5"), world, h);
   write_vtp(paths.snapshots() / (stem + ".vtp"), world, h);
-  if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world, h);
+  if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world);
 }
 
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries) {

@@ -67,7 +67,10 @@ void RunLoop::start_fresh() {
     log_->info("placed {} disks (seed {}), box {:.6g} m", world_.disks.size(), config_.pile.seed,
                world_.box.length);
   } else {
-    world_ = read_snapshot(config_.pile_file).world;
+    // A relative pile file is relative to the run directory (ensembles use this).
+    std::filesystem::path pile = config_.pile_file;
+    if (pile.is_relative()) pile = paths_.dir / pile;
+    world_ = read_snapshot(pile).world;
     // Every protocol starts its clock at the pile: equal sample indices align across piles.
     world_.step = 0;
     world_.time = 0.0;
@@ -99,14 +102,14 @@ void RunLoop::resume_from_checkpoint() {
              world_.tilt_deg, ck.generation);
 }
 
-// V0 of ε_V is the pile area when the protocol proper begins, after any settling.
+// V0 of ε_V and the window of C are taken when the protocol proper begins, after any settling.
 void RunLoop::take_reference_if_due() {
   const auto& segments = protocol_.segments();
   const int seg = protocol_.state().segment;
   if (state_.reference_taken || protocol_.finished() || seg >= static_cast<int>(segments.size()) ||
       segments[seg].kind == SegmentKind::settle)
     return;
-  state_.volume0 = world_.box.length * free_surface(world_.disks, world_.box, config_.measure).mean_height;
+  state_.reference = sample_reference(world_, config_.measure);
   state_.reference_taken = true;
 }
 
@@ -115,7 +118,7 @@ void RunLoop::write_sample(const StepStats* st) {
   std::vector<double> row{static_cast<double>(world_.step), world_.time, world_.tilt_deg,
                           static_cast<double>(l.segment), static_cast<double>(l.branch),
                           static_cast<double>(l.cycle)};
-  for (double v : measure_sample(world_, config_.step.h, config_.measure, {state_.volume0}))
+  for (double v : measure_sample(world_, config_.step.h, config_.measure, state_.reference))
     row.push_back(v);
   const double dbar = world_.disks.mean_diameter();
   if (st) {

@@ -54,7 +54,10 @@ std::vector<std::uint8_t> encode_run_state(const RunState& s) {
   w.put(s.series_bytes);
   w.put(s.timing_bytes);
   w.put(s.reference_taken);
-  w.put(s.volume0);
+  w.put(s.reference.volume0);
+  for (double v : {s.reference.window.x0, s.reference.window.y0, s.reference.window.x1,
+                   s.reference.window.y1})
+    w.put(v);
   w.put(s.previous_tilt);
   w.put<std::uint64_t>(s.snapshots.size());
   for (const SnapshotEntry& e : s.snapshots) {
@@ -77,7 +80,10 @@ RunState decode_run_state(const std::vector<std::uint8_t>& bytes) {
   s.series_bytes = r.get<std::uint64_t>();
   s.timing_bytes = r.get<std::uint64_t>();
   s.reference_taken = r.get<bool>();
-  s.volume0 = r.get<double>();
+  s.reference.volume0 = r.get<double>();
+  for (double* v : {&s.reference.window.x0, &s.reference.window.y0, &s.reference.window.x1,
+                    &s.reference.window.y1})
+    *v = r.get<double>();
   s.previous_tilt = r.get<double>();
   const auto n = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < n; ++k) {

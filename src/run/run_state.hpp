@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "protocol_runner.hpp"
+#include "sample.hpp"
 
 namespace unjam {
 
@@ -21,8 +22,8 @@ struct RunState {
   ProtocolState protocol;
   std::uint64_t series_bytes = 0;  // series.csv length at the checkpoint
   std::uint64_t timing_bytes = 0;  // timing.csv length at the checkpoint
-  bool reference_taken = false;    // V0 recorded (at the protocol's start, after any settling)
-  double volume0 = 0;              // V0 of ε_V [m²]
+  bool reference_taken = false;    // taken at the protocol's start, after any settling
+  SampleReference reference;       // V0 of ε_V and the window of C
   double previous_tilt = 0;        // θ_g before the last step (snapshot angle crossings)
   std::vector<SnapshotEntry> snapshots;
   std::int64_t unconverged_steps = 0;
