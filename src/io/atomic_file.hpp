@@ -1,0 +1,38 @@
+// Crash-safe file replacement: the bytes go to a temporary file in the same directory, which is
+// fsynced and renamed over the final name, then the directory is fsynced. rename(2) within one
+// file system is atomic, so a reader (or a run resumed after a crash) sees either the old file
+// or the complete new one, never a half-written file under the final name.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace unjam {
+
+// Thrown by every io write or read that fails; the message is one line naming the path.
+class IoError : public std::runtime_error {
+ public:
+  explicit IoError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// Replaces `path` by a file holding `bytes`. On failure removes the temporary and throws IoError.
+void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+// Replaces `path` by the file that `write` creates at the temporary path it is given (for
+// libraries that open files themselves, like HDF5). If `write` throws, or the commit fails, the
+// temporary is removed and IoError is thrown (the message of `write`'s exception included).
+void write_file_atomically_with(
+    const std::filesystem::path& path,
+    const std::function<void(const std::filesystem::path& temp)>& write);
+
+// The whole content of `path`; throws IoError if it cannot be read.
+std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path);
+
+}  // namespace unjam

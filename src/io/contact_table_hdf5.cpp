@@ -1,0 +1,77 @@
+#include "contact_table_hdf5.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <utility>
+
+#include "atomic_file.hpp"
+
+namespace unjam {
+namespace {
+
+constexpr std::array<std::pair<const char*, double Contact::*>, 12> kDoubleColumns{{
+    {"nx", &Contact::nx},
+    {"ny", &Contact::ny},
+    {"ra", &Contact::ra},
+    {"rb", &Contact::rb},
+    {"ca", &Contact::ca},
+    {"cb", &Contact::cb},
+    {"gap", &Contact::gap},
+    {"mu", &Contact::mu},
+    {"inv_w_nn", &Contact::inv_w_nn},
+    {"inv_w_tt", &Contact::inv_w_tt},
+    {"rn", &Contact::rn},
+    {"rt", &Contact::rt},
+}};
+constexpr std::array<std::pair<const char*, std::int32_t Contact::*>, 2> kBodyColumns{{
+    {"a", &Contact::a},
+    {"b", &Contact::b},
+}};
+
+template <typename T, typename F>
+std::vector<T> column(std::span<const Contact> contacts, F field) {
+  std::vector<T> out;
+  out.reserve(contacts.size());
+  for (const Contact& c : contacts) out.push_back(static_cast<T>(c.*field));
+  return out;
+}
+
+void check_length(const Hdf5Location& group, const char* name, std::size_t n, std::size_t want) {
+  if (n != want)
+    throw IoError(fmt::format("hdf5 {}/{}: {} rows, expected {}", group.where(), name, n, want));
+}
+
+}  // namespace
+
+void write_contact_table(const Hdf5Location& group, std::span<const Contact> contacts) {
+  for (const auto& [name, field] : kBodyColumns)
+    group.write(name, std::span<const std::int32_t>(column<std::int32_t>(contacts, field)));
+  for (const auto& [name, field] : kDoubleColumns)
+    group.write(name, std::span<const double>(column<double>(contacts, field)));
+  const std::vector<std::uint8_t> status = column<std::uint8_t>(contacts, &Contact::status);
+  group.write("status", std::span<const std::uint8_t>(status));
+}
+
+std::vector<Contact> read_contact_table(const Hdf5Location& group) {
+  const std::vector<std::uint8_t> status = group.read_uint8s("status");
+  std::vector<Contact> contacts(status.size());
+  for (std::size_t k = 0; k < status.size(); ++k) {
+    if (status[k] > static_cast<std::uint8_t>(ContactStatus::slide))
+      throw IoError(fmt::format("hdf5 {}/status: unknown status {}", group.where(), status[k]));
+    contacts[k].status = static_cast<ContactStatus>(status[k]);
+  }
+  for (const auto& [name, field] : kBodyColumns) {
+    const std::vector<std::int32_t> v = group.read_int32s(name);
+    check_length(group, name, v.size(), contacts.size());
+    for (std::size_t k = 0; k < v.size(); ++k) contacts[k].*field = v[k];
+  }
+  for (const auto& [name, field] : kDoubleColumns) {
+    const std::vector<double> v = group.read_doubles(name);
+    check_length(group, name, v.size(), contacts.size());
+    for (std::size_t k = 0; k < v.size(); ++k) contacts[k].*field = v[k];
+  }
+  return contacts;
+}
+
+}  // namespace unjam

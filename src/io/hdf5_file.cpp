@@ -1,0 +1,252 @@
+#include "hdf5_file.hpp"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+#include "atomic_file.hpp"
+
+namespace unjam {
+namespace {
+
+std::mutex& hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Memory and file (little-endian) types of each element type.
+template <typename T>
+struct H5Types;
+template <>
+struct H5Types<double> {
+  static hid_t memory() { return H5T_NATIVE_DOUBLE; }
+  static hid_t file() { return H5T_IEEE_F64LE; }
+};
+template <>
+struct H5Types<std::int32_t> {
+  static hid_t memory() { return H5T_NATIVE_INT32; }
+  static hid_t file() { return H5T_STD_I32LE; }
+};
+template <>
+struct H5Types<std::int64_t> {
+  static hid_t memory() { return H5T_NATIVE_INT64; }
+  static hid_t file() { return H5T_STD_I64LE; }
+};
+template <>
+struct H5Types<std::uint8_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT8; }
+  static hid_t file() { return H5T_STD_U8LE; }
+};
+
+// Owns one temporary HDF5 id (dataspace, dataset, type, property list, attribute).
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  hid_t get() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+[[noreturn]] void fail(const std::string& where, const std::string& name, const char* what) {
+  throw IoError(fmt::format("hdf5 {}/{}: {} failed", where, name, what));
+}
+
+hid_t checked(hid_t id, const std::string& where, const std::string& name, const char* what) {
+  if (id < 0) fail(where, name, what);
+  return id;
+}
+
+void checked(herr_t rc, const std::string& where, const std::string& name, const char* what) {
+  if (rc < 0) fail(where, name, what);
+}
+
+// Creation property list without access/modification times (they would change the bytes).
+Handle untimed(hid_t plist_class, const std::string& where, const std::string& name) {
+  Handle plist(checked(H5Pcreate(plist_class), where, name, "H5Pcreate"), H5Pclose);
+  checked(H5Pset_obj_track_times(plist.get(), false), where, name, "H5Pset_obj_track_times");
+  return plist;
+}
+
+}  // namespace
+
+Hdf5Session::Hdf5Session() : lock_(hdf5_mutex()) {
+  H5Eget_auto2(H5E_DEFAULT, &saved_func_, &saved_data_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+Hdf5Session::~Hdf5Session() {
+  H5Eset_auto2(H5E_DEFAULT, saved_func_, saved_data_);
+}
+
+Hdf5Location::Hdf5Location(hid_t id, bool is_file, std::string where)
+    : id_(id), is_file_(is_file), where_(std::move(where)) {}
+
+Hdf5Location::Hdf5Location(Hdf5Location&& other) noexcept
+    : id_(other.id_), is_file_(other.is_file_), where_(std::move(other.where_)) {
+  other.id_ = -1;
+}
+
+Hdf5Location::~Hdf5Location() {
+  if (id_ < 0) return;
+  if (is_file_)
+    H5Fclose(id_);
+  else
+    H5Gclose(id_);
+}
+
+void Hdf5Location::close() {
+  const hid_t id = std::exchange(id_, -1);
+  checked(is_file_ ? H5Fclose(id) : H5Gclose(id), where_, "", "close");
+}
+
+Hdf5Location Hdf5Location::create_file(const std::filesystem::path& path) {
+  const std::string p = path.string();
+  const Handle fcpl = untimed(H5P_FILE_CREATE, p, "");
+  const hid_t id =
+      checked(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), p, "", "H5Fcreate");
+  return Hdf5Location(id, true, p);
+}
+
+Hdf5Location Hdf5Location::open_file(const std::filesystem::path& path) {
+  const std::string p = path.string();
+  const hid_t id = checked(H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), p, "", "H5Fopen");
+  return Hdf5Location(id, true, p);
+}
+
+Hdf5Location Hdf5Location::create_group(const std::string& name) const {
+  const Handle gcpl = untimed(H5P_GROUP_CREATE, where_, name);
+  const hid_t id = checked(H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
+                           where_, name, "H5Gcreate");
+  return Hdf5Location(id, false, where_ + "/" + name);
+}
+
+Hdf5Location Hdf5Location::open_group(const std::string& name) const {
+  const hid_t id = checked(H5Gopen2(id_, name.c_str(), H5P_DEFAULT), where_, name, "H5Gopen");
+  return Hdf5Location(id, false, where_ + "/" + name);
+}
+
+template <typename T>
+void Hdf5Location::write_array(const std::string& name, std::span<const T> values) const {
+  const hsize_t dims[1] = {values.size()};
+  const Handle space(checked(H5Screate_simple(1, dims, nullptr), where_, name, "H5Screate"),
+                     H5Sclose);
+  const Handle dcpl = untimed(H5P_DATASET_CREATE, where_, name);
+  const Handle set(checked(H5Dcreate2(id_, name.c_str(), H5Types<T>::file(), space.get(),
+                                      H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                           where_, name, "H5Dcreate"),
+                   H5Dclose);
+  if (values.empty()) return;  // nothing to write, and no buffer to give
+  checked(H5Dwrite(set.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          where_, name, "H5Dwrite");
+}
+
+template <typename T>
+std::vector<T> Hdf5Location::read_array(const std::string& name) const {
+  const Handle set(checked(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), where_, name, "H5Dopen"),
+                   H5Dclose);
+  const Handle type(checked(H5Dget_type(set.get()), where_, name, "H5Dget_type"), H5Tclose);
+  if (H5Tequal(type.get(), H5Types<T>::file()) <= 0) fail(where_, name, "element type check");
+  const Handle space(checked(H5Dget_space(set.get()), where_, name, "H5Dget_space"), H5Sclose);
+  hsize_t dims[1] = {0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) fail(where_, name, "rank-1 check");
+  checked(H5Sget_simple_extent_dims(space.get(), dims, nullptr), where_, name, "extent");
+  std::vector<T> out(dims[0]);
+  if (out.empty()) return out;
+  checked(H5Dread(set.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+          where_, name, "H5Dread");
+  return out;
+}
+
+void Hdf5Location::write(const std::string& name, std::span<const double> v) const {
+  write_array(name, v);
+}
+void Hdf5Location::write(const std::string& name, std::span<const std::int32_t> v) const {
+  write_array(name, v);
+}
+void Hdf5Location::write(const std::string& name, std::span<const std::int64_t> v) const {
+  write_array(name, v);
+}
+void Hdf5Location::write(const std::string& name, std::span<const std::uint8_t> v) const {
+  write_array(name, v);
+}
+std::vector<double> Hdf5Location::read_doubles(const std::string& name) const {
+  return read_array<double>(name);
+}
+std::vector<std::int32_t> Hdf5Location::read_int32s(const std::string& name) const {
+  return read_array<std::int32_t>(name);
+}
+std::vector<std::int64_t> Hdf5Location::read_int64s(const std::string& name) const {
+  return read_array<std::int64_t>(name);
+}
+std::vector<std::uint8_t> Hdf5Location::read_uint8s(const std::string& name) const {
+  return read_array<std::uint8_t>(name);
+}
+
+template <typename T>
+void Hdf5Location::set_scalar(const std::string& name, T value) const {
+  const Handle space(checked(H5Screate(H5S_SCALAR), where_, name, "H5Screate"), H5Sclose);
+  const Handle attr(checked(H5Acreate2(id_, name.c_str(), H5Types<T>::file(), space.get(),
+                                       H5P_DEFAULT, H5P_DEFAULT),
+                            where_, name, "H5Acreate"),
+                    H5Aclose);
+  checked(H5Awrite(attr.get(), H5Types<T>::memory(), &value), where_, name, "H5Awrite");
+}
+
+template <typename T>
+T Hdf5Location::scalar(const std::string& name) const {
+  const Handle attr(checked(H5Aopen(id_, name.c_str(), H5P_DEFAULT), where_, name, "H5Aopen"),
+                    H5Aclose);
+  const Handle type(checked(H5Aget_type(attr.get()), where_, name, "H5Aget_type"), H5Tclose);
+  if (H5Tequal(type.get(), H5Types<T>::file()) <= 0) fail(where_, name, "attribute type check");
+  T value{};
+  checked(H5Aread(attr.get(), H5Types<T>::memory(), &value), where_, name, "H5Aread");
+  return value;
+}
+
+void Hdf5Location::set_attribute(const std::string& name, double value) const {
+  set_scalar(name, value);
+}
+void Hdf5Location::set_attribute(const std::string& name, std::int64_t value) const {
+  set_scalar(name, value);
+}
+double Hdf5Location::double_attribute(const std::string& name) const {
+  return scalar<double>(name);
+}
+std::int64_t Hdf5Location::int_attribute(const std::string& name) const {
+  return scalar<std::int64_t>(name);
+}
+
+void Hdf5Location::set_attribute(const std::string& name, const std::string& value) const {
+  const Handle type(checked(H5Tcopy(H5T_C_S1), where_, name, "H5Tcopy"), H5Tclose);
+  checked(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), where_, name, "H5Tset_size");
+  checked(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), where_, name, "H5Tset_strpad");
+  const Handle space(checked(H5Screate(H5S_SCALAR), where_, name, "H5Screate"), H5Sclose);
+  const Handle attr(
+      checked(H5Acreate2(id_, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              where_, name, "H5Acreate"),
+      H5Aclose);
+  std::string padded = value.empty() ? std::string(1, '\0') : value;
+  checked(H5Awrite(attr.get(), type.get(), padded.data()), where_, name, "H5Awrite");
+}
+
+std::string Hdf5Location::string_attribute(const std::string& name) const {
+  const Handle attr(checked(H5Aopen(id_, name.c_str(), H5P_DEFAULT), where_, name, "H5Aopen"),
+                    H5Aclose);
+  const Handle type(checked(H5Aget_type(attr.get()), where_, name, "H5Aget_type"), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0)
+    fail(where_, name, "fixed-length string check");
+  std::string value(H5Tget_size(type.get()), '\0');
+  checked(H5Aread(attr.get(), type.get(), value.data()), where_, name, "H5Aread");
+  value.erase(value.find_last_not_of('\0') + 1);
+  return value;
+}
+
+}  // namespace unjam

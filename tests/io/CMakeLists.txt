@@ -1,0 +1,16 @@
+# Output formats: atomic files, byte streams, series, snapshots, VTK, pictures, checkpoints,
+# problem dumps. The Python checks run /usr/bin/python3 (Debian's, with numpy and h5py).
+unjam_add_test(io_output_test
+  SOURCES io_test_support.cpp atomic_file_test.cpp byte_stream_test.cpp series_writer_test.cpp
+          snapshot_hdf5_test.cpp vtk_writer_test.cpp pile_picture_test.cpp checkpoint_test.cpp
+          problem_dump_test.cpp
+  LIBS unjam_io
+  LABELS io)
+target_compile_definitions(io_output_test PRIVATE UNJAM_IO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Run configuration: bad inputs with their exact error lines, defaults, presets, round trips.
+unjam_add_test(io_config_test
+  SOURCES config_errors_test.cpp config_round_trip_test.cpp
+  LIBS unjam_io
+  LABELS io)
+target_compile_definitions(io_config_test PRIVATE UNJAM_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
