@@ -37,9 +37,9 @@ inline Vec2 contact_force(const Contact& c, double h) {
 // wall contact the foot of the perpendicular from the disk centre on the wall.
 Vec2 contact_point(const World& w, const Contact& c);
 
-// Σ_p Σ_{c ∈ p} f_c ⊗ (x_c − x_p) [N m/m], unsymmetrised, over the contacts with mask[k] != 0
-// (all when the mask is empty). A disk pair adds −f ⊗ (x_b − x_a) (f on b), which does not
-// depend on where x_c is; a wall contact adds f ⊗ (x_c − x_b).
+// Σ_p Σ_{c ∈ p} f_c ⊗ (x_c − x_p) [N] (forces per unit thickness × lengths), unsymmetrised, over
+// the contacts with mask[k] != 0 (all when the mask is empty). A disk pair adds −f ⊗ (x_b − x_a) (f
+// on b), which does not depend on where x_c is; a wall contact adds f ⊗ (x_c − x_b).
 Tensor2 contact_moment(const World& w, double h, std::span<const std::uint8_t> mask = {});
 
 }  // namespace unjam

@@ -30,7 +30,7 @@ NetworkSplit split_networks(const World& world, const FreeSurface& surface,
 // Stress and fabric of one network (the contacts of `mask`, all when empty), with the pile
 // area V of the whole pile so that σ = σ^s + σ^w.
 struct NetworkObservables {
-  Tensor2 stress;         // σ [Pa m]
+  Tensor2 stress;         // σ [Pa]
   SurfaceStress surface;  // σ_N, σ_T, σ_T/σ_N, Ψ
   Tensor2 fabric;         // t [-]
   double anisotropy = 0;  // Λ [-]

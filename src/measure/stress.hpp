@@ -1,8 +1,9 @@
 // Stress of the pile (SPEC §5.3), Love–Weber / Kruyt–Rothenburg, compression positive:
-//   σ = −(1/V) sym Σ_grains p Σ_{c ∈ p} f_c ⊗ (x_c − x_p)   [Pa m = N/m, 2D per unit thickness]
+//   σ = −(1/V) sym Σ_grains p Σ_{c ∈ p} f_c ⊗ (x_c − x_p)   [Pa]
 // A disk pair contributes (1/V) f ⊗ l with l = x_b − x_a and f the force on b, the paper's
 // σ_ij = (1/V) Σ_α f_i^α l_j^α; a wall contact contributes −(1/V) f ⊗ (x_c − x_b) for its grain.
-// V is the pile area of §5.6.
+// V is the pile area of §5.6. Units: forces per unit thickness [N/m] × lengths [m] / area [m²]
+// = [N/m²] = [Pa].
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,7 @@
 
 namespace unjam {
 
-// σ over the contacts with mask[k] != 0 (all when empty) [Pa m]; volume V [m²].
+// σ over the contacts with mask[k] != 0 (all when empty) [Pa]; volume V [m²].
 Tensor2 love_weber_stress(const World& world, double h, double volume,
                           std::span<const std::uint8_t> mask = {});
 
@@ -22,8 +23,8 @@ Tensor2 love_weber_stress(const World& world, double h, double volume,
 //   (|σ_T| = |σ n_S − σ_N n_S|, the paper's norm); Ψ = angle of the major principal axis from
 //   n_S [°], positive clockwise, in (−90°, 90°].
 struct SurfaceStress {
-  double normal = 0;   // σ_N [Pa m]
-  double shear = 0;    // σ_T [Pa m], signed
+  double normal = 0;   // σ_N [Pa]
+  double shear = 0;    // σ_T [Pa], signed
   double ratio = 0;    // σ_T / σ_N [-]; 0 when σ_N = 0
   double psi_deg = 0;  // Ψ [°]
 };

@@ -1,0 +1,123 @@
+// Observables of a pile settled by the real engine (place_disks, then Moreau–Jean steps), then
+// tilted: the checks of the paper that need a disordered packing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "contact_geometry.hpp"
+#include "coordination.hpp"
+#include "deposition.hpp"
+#include "energy.hpp"
+#include "moreau_jean.hpp"
+#include "networks.hpp"
+#include "stress.hpp"
+#include "surface.hpp"
+
+namespace unjam {
+namespace {
+
+StepSettings paper_step(const World& w) {
+  StepSettings s;  // h = 2e-4 s, θ = 1/2
+  s.detection.alert = 0.1 * w.disks.min_radius();
+  s.detection.mu_grain = 0.5;
+  s.detection.mu_wall = 0.5;
+  return s;
+}
+
+// Steps until E_k per grain < 1e-8 for 200 consecutive steps; false if `cap` steps pass first.
+bool settle(World& w, MoreauJean& engine, const StepSettings& s, int cap) {
+  int calm = 0;
+  for (int i = 0; i < cap; ++i) {
+    engine.step(w, s);
+    calm = kinetic_energy_per_grain(w.disks, w.gravity) < 1e-8 ? calm + 1 : 0;
+    if (calm >= 200) return true;
+  }
+  return false;
+}
+
+// 300 disks (d ∈ [2, 3] mm) in a box of 32 d̄: a pile about 9.4 d̄ thick, with the aspect ratio
+// L/H ≈ 3.4 of the paper's pile (120 d̄ × 35 d̄), so that the side walls carry a comparable share.
+// Settling takes about 1300 steps (a few seconds), so one test makes all the checks on one pile
+// (gtest_discover_tests runs every test in its own process).
+World settled_pile() {
+  DepositionSettings d;
+  d.disks = 300;
+  d.box_length = 32;
+  d.seed = 1;
+  World w = place_disks(d);
+  MoreauJean engine;
+  EXPECT_TRUE(settle(w, engine, paper_step(w), 8000)) << "pile did not come to rest";
+  return w;
+}
+
+SurfaceStress pile_stress(const World& w, double h) {
+  const FreeSurface surface = free_surface(w.disks, w.box, MeasureSettings{});
+  return surface_stress(love_weber_stress(w, h, pile_volume(surface, w.box)),
+                        surface_normal(surface));
+}
+
+// At rest the walls carry the weight, Σ_walls F = Σ m g, and the Love–Weber sum equals the
+// moments of the external forces (stress_test derives both): with the solver's own sign
+// conventions for n, t and the impulses, these fail if contact_force has the wrong sign or
+// frame. The residual is the momentum change m Δv / h of a step at rest, below 1e-3 of the
+// weight here (E_k < 1e-8 m̄ g d̄ means velocities ~1e-4 √(g d̄) ~ 2e-5 m/s).
+void expect_walls_carry_weight_and_stress_balances_gravity(const World& w) {
+  const double h = paper_step(w).h;
+  const auto f = wall_forces(w, h);
+  double weight = 0;
+  Tensor2 external;
+  for (std::size_t p = 0; p < w.disks.size(); ++p) {
+    weight += w.disks.m[p] * w.gravity;
+    external += outer(w.disks.m[p] * w.gravity_vector(), w.disks.centre(p));
+  }
+  for (const Contact& c : w.contacts)
+    if (is_wall_contact(w, c)) external += outer(contact_force(c, h), contact_point(w, c));
+  EXPECT_NEAR(f[0].y + f[1].y + f[2].y, -weight, 1e-3 * weight);
+  EXPECT_NEAR(f[0].x + f[1].x + f[2].x, 0.0, 1e-3 * weight);
+  const Tensor2 m = contact_moment(w, h);
+  const double scale = std::abs(external.yy);
+  EXPECT_NEAR(m.yy, external.yy, 2e-3 * scale);
+  EXPECT_NEAR(m.xx, external.xx, 2e-3 * scale);
+  EXPECT_NEAR(0.5 * (m.xy + m.yx), 0.5 * (external.xy + external.yx), 2e-3 * scale);
+}
+
+// θ_g = 0: box and gravity are symmetric under x → L − x, so σ_T averages to 0 over deposits and
+// one deposit keeps the shear of its disorder and of its surface slope (±1–3° for so small a
+// pile). Over seeds 1–10 of this set-up |σ_T/σ_N| ≤ 0.04 (standard deviation 0.022):
+// tolerance 0.08. These piles are nearly isotropic, K = σ_xx/σ_yy ≈ 0.76–1.05, so Ψ is ill
+// conditioned: with K ≈ 0.85 a ratio of ±0.04 turns the major axis by ½ atan(0.08/0.15) ≈ 14°
+// (over the seeds 8 of 10 are within 11°): tolerance 15°.
+// Then gravity turns to 10° at 0.01°/step: the pile shears downhill, σ_T/σ_N > 0 and Ψ < 0, of
+// the order of the paper's 0.8 tan 10° = 0.14. Over seeds 1–10 the ratio is 0.012–0.113 (mean
+// 0.078: the thin pile's side walls take a larger share of the load, see docs/observables.md):
+// the band [0.035, 0.28] is "within a factor 4 below, 2 above" the paper's value.
+void expect_stress_ratio_and_psi_on_first_loading(World w) {
+  const StepSettings s = paper_step(w);
+  const SurfaceStress flat = pile_stress(w, s.h);
+  std::printf("theta_g 0: stress_ratio %.4f psi %.2f deg\n", flat.ratio, flat.psi_deg);
+  EXPECT_NEAR(flat.ratio, 0.0, 0.08);
+  EXPECT_NEAR(flat.psi_deg, 0.0, 15.0);
+  MoreauJean engine;
+  for (int i = 0; i < 1000; ++i) {
+    w.tilt_deg = 0.01 * (i + 1);
+    engine.step(w, s);
+  }
+  const SurfaceStress tilted = pile_stress(w, s.h);
+  const FreeSurface surface = free_surface(w.disks, w.box, MeasureSettings{});
+  const double theta = w.tilt_deg - surface.slope_deg;
+  std::printf("theta_g 10, theta %.3f: stress_ratio %.4f (0.8 tan theta %.4f) psi %.2f deg\n",
+              theta, tilted.ratio, 0.8 * std::tan(deg_to_rad(theta)), tilted.psi_deg);
+  EXPECT_GT(tilted.ratio, 0.035);
+  EXPECT_LT(tilted.ratio, 0.28);
+  EXPECT_LT(tilted.psi_deg, 0.0);
+}
+
+TEST(RealPile, SettledThenTiltedToTenDegrees) {
+  const World w = settled_pile();
+  expect_walls_carry_weight_and_stress_balances_gravity(w);
+  expect_stress_ratio_and_psi_on_first_loading(w);
+}
+
+}  // namespace
+}  // namespace unjam
