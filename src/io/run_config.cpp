@@ -1,0 +1,54 @@
+#include "run_config.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include "config_check.hpp"
+
+namespace unjam {
+namespace {
+
+// "error: FILE:LINE: KEY: reason", leaving out the parts that are empty.
+std::string error_line(const std::string& file, int line, const std::string& key,
+                       const std::string& reason) {
+  std::string text = "error: ";
+  if (!file.empty()) text += file + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
+  if (!key.empty()) text += key + ": ";
+  return text + reason;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, int line, std::string key, std::string reason)
+    : std::runtime_error(error_line(file, line, key, reason)),
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)),
+      reason_(std::move(reason)) {}
+
+void resolve_alert(RunConfig& config, double r_min) {
+  config.step.detection.alert = config.alert_factor * r_min;
+}
+
+RunConfig default_config() {
+  RunConfig config;
+  resolve_alert(config, config.pile.d_min / 2);
+  return config;
+}
+
+RunConfig load_config(const std::filesystem::path& file) {
+  std::error_code error;
+  std::ifstream in(file, std::ios::binary);
+  if (!std::filesystem::is_regular_file(file, error) || !in)
+    throw ConfigError(file.string(), 0, "", "cannot read the file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw ConfigError(file.string(), 0, "", "cannot read the file");
+  return parse_config(text, file.string());
+}
+
+void validate(const RunConfig& config) {
+  const std::vector<ConfigIssue> issues = config_issues(config);
+  if (!issues.empty()) throw ConfigError("", 0, issues.front().key, issues.front().reason);
+}
+
+}  // namespace unjam

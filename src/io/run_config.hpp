@@ -1,0 +1,84 @@
+// The run configuration: everything a run needs, read from one TOML file (toml++), every key
+// checked before any computation starts. The tables and keys are listed once, with their
+// meaning, unit and allowed range, in config_schema.hpp; default_config_toml() prints them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "deposition.hpp"
+#include "measure_settings.hpp"
+#include "moreau_jean.hpp"
+#include "protocol.hpp"
+
+namespace unjam {
+
+// What a run writes, and how often (SPEC §8).
+struct OutputSettings {
+  int sample_every = 10;                // steps between two sample rows
+  std::vector<double> snapshot_angles;  // θ_g where a snapshot and a picture are taken [°]
+  std::int64_t snapshot_every = 0;      // steps between periodic snapshots; 0 = none
+  bool pictures = true;                 // a PNG of the pile with each snapshot
+  double checkpoint_minutes = 5;        // wall-clock time between two checkpoints [min]
+  double progress_seconds = 5;          // wall-clock time between two progress lines [s]
+};
+
+struct RunConfig {
+  std::string name = "run";   // name of the run (its directory name)
+  DepositionSettings pile;    // the deposited pile (unused when pile_file is set)
+  std::string pile_file;      // empty: deposit a pile; else start from this saved pile
+  StepSettings step;          // h, θ, friction, solver; detection.alert is derived
+  double gravity = 9.81;      // |g| [m/s²]
+  double alert_factor = 0.1;  // alert distance = alert_factor × r_min [-]
+  ProtocolSettings protocol;
+  DetectorSettings detector;
+  MeasureSettings measure;
+  OutputSettings output;
+};
+
+// A configuration error. what() is one line: "error: FILE:LINE: KEY: reason", where KEY is the
+// dotted path of the key ("solver.tol", "protocol.segments[1].rate"). Parts that do not apply
+// are left out: no FILE:LINE for a configuration built in code ("error: KEY: reason"), no LINE
+// and KEY when the file cannot be read.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, std::string key, std::string reason);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 = none
+  const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+  std::string reason_;
+};
+
+// RunConfig{} with its derived alert distance resolved: the defaults (the `paper` preset).
+RunConfig default_config();
+
+// Reads and checks a configuration file. A key that is absent takes its default, or the value
+// of the preset named by a top-level `preset = "..."`. Throws ConfigError.
+RunConfig load_config(const std::filesystem::path& file);
+// The same from text; `file_name` is only used in the error messages.
+RunConfig parse_config(std::string_view toml_text, std::string_view file_name);
+// Checks a configuration built in code with the same rules; throws ConfigError.
+void validate(const RunConfig& config);
+
+// Sets config.step.detection.alert = alert_factor × r_min [m]. parse_config calls it with
+// r_min = pile.d_min / 2; a run starting from a saved pile calls it again with that pile's r_min.
+void resolve_alert(RunConfig& config, double r_min);
+
+// The complete default configuration (the `paper` preset): every key with a comment giving its
+// meaning and unit. parse_config of this text gives default_config() back exactly.
+std::string default_config_toml();
+// Every value of `config` written out (doubles in their shortest round-trip form), for the run
+// directory: parse_config of this text gives `config` back exactly.
+std::string resolved_config_toml(const RunConfig& config);
+
+}  // namespace unjam

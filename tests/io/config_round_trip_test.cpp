@@ -1,0 +1,249 @@
+// Defaults, presets and the resolved configuration read back exactly: every field compared one
+// by one with EXPECT_EQ, doubles bit for bit (the writer prints the shortest round-trip form,
+// so no tolerance is needed or allowed).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "config_presets.hpp"
+#include "config_text.hpp"
+#include "run_config.hpp"
+
+namespace unjam {
+namespace {
+
+void expect_same_segments(const std::vector<Segment>& a, const std::vector<Segment>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE("segment " + std::to_string(i));
+    EXPECT_EQ(a[i].kind, b[i].kind);
+    EXPECT_EQ(a[i].target_deg, b[i].target_deg);
+    EXPECT_EQ(a[i].rate_deg_per_step, b[i].rate_deg_per_step);
+    EXPECT_EQ(a[i].steps, b[i].steps);
+  }
+}
+
+// Written out member by member from the structs (not through the schema under test).
+void expect_same(const RunConfig& a, const RunConfig& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.pile_file, b.pile_file);
+  EXPECT_EQ(a.gravity, b.gravity);
+  EXPECT_EQ(a.alert_factor, b.alert_factor);
+  EXPECT_EQ(a.pile.disks, b.pile.disks);
+  EXPECT_EQ(a.pile.d_min, b.pile.d_min);
+  EXPECT_EQ(a.pile.d_max, b.pile.d_max);
+  EXPECT_EQ(a.pile.density, b.pile.density);
+  EXPECT_EQ(a.pile.box_length, b.pile.box_length);
+  EXPECT_EQ(a.pile.column_fraction, b.pile.column_fraction);
+  EXPECT_EQ(a.pile.seed, b.pile.seed);
+  EXPECT_EQ(a.pile.max_steps, b.pile.max_steps);
+  EXPECT_EQ(a.step.h, b.step.h);
+  EXPECT_EQ(a.step.theta, b.step.theta);
+  EXPECT_EQ(a.step.detection.alert, b.step.detection.alert);
+  EXPECT_EQ(a.step.detection.mu_grain, b.step.detection.mu_grain);
+  EXPECT_EQ(a.step.detection.mu_wall, b.step.detection.mu_wall);
+  const SolverSettings &sa = a.step.solver, &sb = b.step.solver;
+  EXPECT_EQ(sa.norm, sb.norm);
+  EXPECT_EQ(sa.tol, sb.tol);
+  EXPECT_EQ(sa.check_every, sb.check_every);
+  EXPECT_EQ(sa.max_sweeps, sb.max_sweeps);
+  EXPECT_EQ(sa.relaxation, sb.relaxation);
+  EXPECT_EQ(sa.shuffle, sb.shuffle);
+  EXPECT_EQ(sa.shuffle_seed, sb.shuffle_seed);
+  EXPECT_EQ(sa.strict, sb.strict);
+  const ProtocolSettings &pa = a.protocol, &pb = b.protocol;
+  EXPECT_EQ(pa.preset, pb.preset);
+  EXPECT_EQ(pa.rate_deg_per_step, pb.rate_deg_per_step);
+  EXPECT_EQ(pa.theta_rev, pb.theta_rev);
+  EXPECT_EQ(pa.cycles, pb.cycles);
+  EXPECT_EQ(pa.final_avalanche, pb.final_avalanche);
+  EXPECT_EQ(pa.theta_stop, pb.theta_stop);
+  EXPECT_EQ(pa.hold_steps, pb.hold_steps);
+  EXPECT_EQ(pa.theta_max, pb.theta_max);
+  expect_same_segments(pa.segments, pb.segments);
+  EXPECT_EQ(a.detector.avalanche_energy, b.detector.avalanche_energy);
+  EXPECT_EQ(a.detector.avalanche_displacement, b.detector.avalanche_displacement);
+  EXPECT_EQ(a.detector.rest_energy, b.detector.rest_energy);
+  EXPECT_EQ(a.detector.settle_energy, b.detector.settle_energy);
+  EXPECT_EQ(a.detector.settle_steps, b.detector.settle_steps);
+  EXPECT_EQ(a.measure.nu_crit, b.measure.nu_crit);
+  EXPECT_EQ(a.measure.correlation, b.measure.correlation);
+  EXPECT_EQ(a.measure.depth_bin, b.measure.depth_bin);
+  EXPECT_EQ(a.measure.surface_bin, b.measure.surface_bin);
+  EXPECT_EQ(a.measure.surface_wall_margin, b.measure.surface_wall_margin);
+  EXPECT_EQ(a.measure.window_margin, b.measure.window_margin);
+  EXPECT_EQ(a.output.sample_every, b.output.sample_every);
+  EXPECT_EQ(a.output.snapshot_angles, b.output.snapshot_angles);
+  EXPECT_EQ(a.output.snapshot_every, b.output.snapshot_every);
+  EXPECT_EQ(a.output.pictures, b.output.pictures);
+  EXPECT_EQ(a.output.checkpoint_minutes, b.output.checkpoint_minutes);
+  EXPECT_EQ(a.output.progress_seconds, b.output.progress_seconds);
+}
+
+TEST(ConfigRoundTrip, DefaultTextGivesTheDefaults) {
+  expect_same(parse_config(default_config_toml(), "defaults"), default_config());
+}
+
+TEST(ConfigRoundTrip, EmptyFileGivesTheDefaults) {
+  expect_same(parse_config("", "empty.toml"), default_config());
+}
+
+// Every key line of the default text says what the key is: "key = value  # meaning [unit]".
+TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
+  std::istringstream lines(default_config_toml());
+  int keys = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == '[') continue;
+    ++keys;
+    EXPECT_NE(line.find(" = "), std::string::npos) << line;
+    EXPECT_NE(line.find("  # "), std::string::npos) << line;
+  }
+  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 5 + measure 6
+  // + output 6 keys (segments are shown commented out).
+  EXPECT_EQ(keys, 49);
+}
+
+// The alert distance is derived: 0.1 × r_min = 0.1 × 1 mm. One rounded product: 1 ulp.
+TEST(ConfigRoundTrip, AlertDistanceIsDerivedFromTheSmallestRadius) {
+  const RunConfig c = parse_config("[pile]\nd_min = 0.002\n", "alert.toml");
+  EXPECT_NEAR(c.step.detection.alert, 1e-4, 1e-4 * 2.3e-16);
+  const RunConfig wider = parse_config("[contact]\nalert_factor = 0.25\n", "alert.toml");
+  EXPECT_NEAR(wider.step.detection.alert, 2.5e-4, 2.5e-4 * 2.3e-16);
+}
+
+// presets/paper.toml was written from the SPEC's numbers; the struct defaults from the headers.
+TEST(ConfigPresets, PaperPresetIsTheDefaults) {
+  const std::optional<std::string_view> paper = preset_toml("paper");
+  ASSERT_TRUE(paper);
+  expect_same(parse_config(*paper, "paper.toml"), default_config());
+  expect_same(parse_config("preset = \"paper\"\n", "run.toml"), default_config());
+}
+
+TEST(ConfigPresets, EmbeddedPresetsMatchTheFiles) {
+  for (const std::string_view name : preset_names()) {
+    std::ifstream file(std::string(UNJAM_PRESET_DIR) + "/" + std::string(name) + ".toml");
+    std::ostringstream text;
+    text << file.rdbuf();
+    EXPECT_EQ(*preset_toml(name), text.str()) << name;
+  }
+}
+
+// The quick pile keeps the paper's proportions: thickness ∝ N / L, so thickness / length is kept
+// when L ∝ √N: L_quick / L_paper = √(1000 / 4000) = 0.5 exactly.
+TEST(ConfigPresets, QuickPresetIsASmallerPileOfTheSameShape) {
+  const RunConfig quick = parse_config(*preset_toml("quick"), "quick.toml");
+  const RunConfig paper = default_config();
+  EXPECT_EQ(quick.pile.disks, 1000);
+  EXPECT_EQ(quick.pile.box_length / paper.pile.box_length,
+            std::sqrt(double(quick.pile.disks) / paper.pile.disks));
+  EXPECT_EQ(quick.protocol.rate_deg_per_step, 0.01);
+  EXPECT_EQ(quick.protocol.hold_steps, 2000);
+  RunConfig expected = paper;  // everything else is the paper's
+  expected.pile.disks = 1000;
+  expected.pile.box_length = 60;
+  expected.protocol.rate_deg_per_step = 0.01;
+  expected.protocol.hold_steps = 2000;
+  expect_same(quick, expected);
+}
+
+TEST(ConfigPresets, FileOverridesItsPreset) {
+  const RunConfig c = parse_config(
+      "preset = \"quick\"\nname = \"q1\"\n[pile]\ndisks = 500\n[protocol]\npreset = \"tilt\"\n",
+      "run.toml");
+  RunConfig expected = parse_config(*preset_toml("quick"), "quick.toml");
+  expected.name = "q1";
+  expected.pile.disks = 500;
+  expected.protocol.preset = "tilt";
+  expect_same(c, expected);
+}
+
+// A configuration with awkward values in every field: doubles that need 17 digits, extreme
+// integers, escapes in strings, segments of every kind.
+RunConfig awkward_config() {
+  RunConfig c = default_config();
+  c.name = "run-7_b.2";
+  c.pile_file = "piles/\"odd\" \\ name\twith tab é.h5";
+  c.gravity = 9.80665;
+  c.alert_factor = 1.0 / 3.0;
+  c.pile = {12345,
+            0.1 + 0.2,
+            std::nextafter(0.4, 1.0),
+            2500.5,
+            77.7,
+            0.123456789012345678,
+            9223372036854775807u,
+            1};
+  c.step.h = 1e-4 / 3;
+  c.step.theta = 0.5000000000000001;
+  c.step.detection.mu_grain = 0.3;
+  c.step.detection.mu_wall = 0.0;
+  c.step.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, 7,   70001,
+                   1.9999999999999998,    true,          42u, true};
+  c.protocol.preset = "custom";
+  c.protocol.rate_deg_per_step = 0.0003;
+  c.protocol.segments = {{SegmentKind::settle, 0.0, 0.0, 0},
+                         {SegmentKind::rotate, -17.999999999999996, 1.0 / 7.0, 0},
+                         {SegmentKind::hold, 0.0, 0.0, 9000000000},
+                         {SegmentKind::avalanche, 0.0, 2e-3, 0},
+                         {SegmentKind::settle, 0.0, 0.0, 123}};
+  c.detector = {0.02, 1.5, 3e-7, 1.7976931348623157e-300, 1};
+  c.measure = {0.07999999999999999, CorrelationMethod::clusters, 2.5, 0.75, 3.25, 0.0};
+  c.output = {1, {-89.99999999999999, 0.0, 1e-7, 45.5}, 1000, false, 0.5, 1e300};
+  resolve_alert(c, c.pile.d_min / 2);
+  return c;
+}
+
+TEST(ConfigRoundTrip, ResolvedTextGivesTheConfigBack) {
+  const RunConfig c = awkward_config();
+  ASSERT_NO_THROW(validate(c));
+  const std::string text = resolved_config_toml(c);
+  const RunConfig back = parse_config(text, "config.toml");
+  expect_same(back, c);
+  EXPECT_EQ(resolved_config_toml(back), text);  // and writing it again gives the same bytes
+}
+
+TEST(ConfigRoundTrip, EveryProtocolPresetIsAccepted) {
+  for (const char* preset : {"tilt", "cycle", "relax", "deposit"}) {
+    const std::string text = "[protocol]\npreset = \"" + std::string(preset) + "\"\n";
+    EXPECT_EQ(parse_config(text, "run.toml").protocol.preset, preset);
+  }
+}
+
+TEST(ConfigRoundTrip, ResolvedDefaultsGiveTheDefaults) {
+  expect_same(parse_config(resolved_config_toml(default_config()), "config.toml"),
+              default_config());
+}
+
+TEST(ConfigRoundTrip, LoadConfigReadsAFile) {
+  const std::string path = ::testing::TempDir() + "unjam_config_test.toml";
+  {
+    std::ofstream out(path);
+    out << resolved_config_toml(awkward_config());
+  }
+  expect_same(load_config(path), awkward_config());
+  std::remove(path.c_str());
+}
+
+// Numbers are written so that TOML reads a float back, with the shortest exact digits.
+TEST(ConfigText, NumbersAndStrings) {
+  EXPECT_EQ(toml_float(4000), "4000.0");
+  EXPECT_EQ(toml_float(2e-4), "2e-04");
+  EXPECT_EQ(toml_float(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(toml_float(-0.0), "-0.0");
+  EXPECT_EQ(toml_string("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000A\"");
+}
+
+TEST(ConfigText, EditDistance) {
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3);  // the textbook example
+  EXPECT_EQ(edit_distance("tlo", "tol"), 1);         // one transposition
+  EXPECT_EQ(edit_distance("", "abc"), 3);
+  EXPECT_EQ(edit_distance("same", "same"), 0);
+  const std::string_view keys[] = {"tol", "norm", "check_every"};
+  EXPECT_EQ(nearest_name("chek_every", keys), "check_every");
+  EXPECT_FALSE(nearest_name("tolerance", keys));  // 6 edits from "tol": not a typo
+}
+
+}  // namespace
+}  // namespace unjam
