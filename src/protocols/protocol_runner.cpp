@@ -18,6 +18,7 @@ bool ProtocolRunner::prepare_step(World& world) {
     if (state_.segment_step < 0) begin_segment(world);
     const Segment& seg = segments_[state_.segment];
     if (!segment_over(seg, world)) {
+      state_.previous_tilt_deg = world.tilt_deg;
       world.tilt_deg = next_angle(seg, world);
       ++state_.segment_step;
       return true;
@@ -45,11 +46,11 @@ SampleLabels ProtocolRunner::labels(const World& world) const {
   Branch branch = Branch::hold;
   const bool rotating = kind == SegmentKind::rotate ||
                         (kind == SegmentKind::avalanche && !state_.avalanching);
-  if (rotating && !state_.done) {
-    // Loading while |θ_g| grows: moving in the direction of θ_g's sign (or away from 0).
-    const double theta = world.tilt_deg;
-    const bool away = theta == 0.0 || (theta > 0) == (state_.last_direction > 0);
-    branch = away ? Branch::loading : Branch::unloading;
+  if (rotating && !state_.done && state_.segment_step > 0) {
+    // Loading while |θ_g| grows; a step across 0 that keeps |θ_g| moves away from 0: loading.
+    const double now = std::abs(world.tilt_deg), before = std::abs(state_.previous_tilt_deg);
+    const bool loading = now > before || (now == before && world.tilt_deg != state_.previous_tilt_deg);
+    branch = loading ? Branch::loading : Branch::unloading;
   }
   // The first loading is cycle 0; each later pair of reversals starts a new cycle.
   return {segment, branch, (state_.reversals + 1) / 2};

@@ -17,6 +17,7 @@ struct ProtocolState {
   int segment = 0;                  // index of the current segment
   std::int64_t segment_step = -1;   // steps taken in it; −1 until it has begun
   double segment_start_deg = 0.0;   // θ_g when it began
+  double previous_tilt_deg = 0.0;   // θ_g before the last step
   int reversals = 0;                // changes of rotation direction so far
   int last_direction = 0;           // sign of the last rotation, 0 before any
   bool avalanching = false;         // onset seen in the current avalanche segment

@@ -83,7 +83,6 @@ void RunLoop::start_fresh() {
   std::filesystem::create_directories(paths_.pictures());
   series_.emplace(SeriesWriter::create(paths_.series(), series_columns()));
   timing_.emplace(SeriesWriter::create(paths_.timing(), kTimingColumns));
-  state_.previous_tilt = world_.tilt_deg;
   take_reference_if_due();
   write_sample(nullptr);
   write_snapshot(fmt::format("step{:09d}", world_.step));
@@ -143,7 +142,7 @@ void RunLoop::write_timing(const StepStats* st) {
 
 void RunLoop::snapshot_if_due() {
   bool due = config_.output.snapshot_every > 0 && world_.step % config_.output.snapshot_every == 0;
-  for (double a : config_.output.snapshot_angles) due = due || crossed(state_.previous_tilt, world_.tilt_deg, a);
+  for (double a : config_.output.snapshot_angles) due = due || crossed(protocol_.state().previous_tilt_deg, world_.tilt_deg, a);
   if (due) write_snapshot(fmt::format("step{:09d}", world_.step));
 }
 
@@ -185,7 +184,6 @@ RunOutcome RunLoop::run() {
       outcome.status = RunStatus::interrupted;
       break;
     }
-    state_.previous_tilt = world_.tilt_deg;
     if (!protocol_.prepare_step(world_)) break;
     take_reference_if_due();
     const StepStats st = stepper_.step(world_, config_.step);

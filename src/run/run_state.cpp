@@ -10,6 +10,7 @@ void put_protocol(ByteWriter& w, const ProtocolState& p) {
   w.put(p.segment);
   w.put(p.segment_step);
   w.put(p.segment_start_deg);
+  w.put(p.previous_tilt_deg);
   w.put(p.reversals);
   w.put(p.last_direction);
   w.put(p.avalanching);
@@ -30,6 +31,7 @@ ProtocolState get_protocol(ByteReader& r) {
   p.segment = r.get<int>();
   p.segment_step = r.get<std::int64_t>();
   p.segment_start_deg = r.get<double>();
+  p.previous_tilt_deg = r.get<double>();
   p.reversals = r.get<int>();
   p.last_direction = r.get<int>();
   p.avalanching = r.get<bool>();
@@ -58,7 +60,6 @@ std::vector<std::uint8_t> encode_run_state(const RunState& s) {
   for (double v : {s.reference.window.x0, s.reference.window.y0, s.reference.window.x1,
                    s.reference.window.y1})
     w.put(v);
-  w.put(s.previous_tilt);
   w.put<std::uint64_t>(s.snapshots.size());
   for (const SnapshotEntry& e : s.snapshots) {
     w.put(e.step);
@@ -84,7 +85,6 @@ RunState decode_run_state(const std::vector<std::uint8_t>& bytes) {
   for (double* v : {&s.reference.window.x0, &s.reference.window.y0, &s.reference.window.x1,
                     &s.reference.window.y1})
     *v = r.get<double>();
-  s.previous_tilt = r.get<double>();
   const auto n = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < n; ++k) {
     SnapshotEntry e;

@@ -24,7 +24,6 @@ struct RunState {
   std::uint64_t timing_bytes = 0;  // timing.csv length at the checkpoint
   bool reference_taken = false;    // taken at the protocol's start, after any settling
   SampleReference reference;       // V0 of ε_V and the window of C
-  double previous_tilt = 0;        // θ_g before the last step (snapshot angle crossings)
   std::vector<SnapshotEntry> snapshots;
   std::int64_t unconverged_steps = 0;
   double max_overlap = 0;          // largest overlap seen [m]

@@ -1,0 +1,135 @@
+// The protocol schedule: θ_g(step) follows the segments exactly, with the labels of SPEC §4.
+// A static world is enough: rotations and holds do not depend on the physics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "protocol_runner.hpp"
+
+namespace unjam {
+namespace {
+
+World one_disk() {
+  World w;
+  w.box.length = 0.05;
+  w.disks.add({0.025, 0.00125}, 0.00125, 2600);
+  return w;
+}
+
+struct Row {
+  double theta;
+  SampleLabels labels;
+};
+
+std::vector<Row> drive(ProtocolRunner& runner, World& w, int cap = 100000) {
+  std::vector<Row> rows;
+  while (runner.prepare_step(w) && cap-- > 0) {
+    ++w.step;
+    runner.after_step(w);
+    rows.push_back({w.tilt_deg, runner.labels(w)});
+  }
+  return rows;
+}
+
+TEST(BuildSegments, CyclePreset) {
+  ProtocolSettings p;
+  p.preset = "cycle";
+  p.theta_rev = 18;
+  p.cycles = 2;
+  p.final_avalanche = true;
+  const std::vector<Segment> s = build_segments(p);
+  // 0 → 18, (→ −18 → 18) × 2, → −18, avalanche: Fig. 2 then Fig. 3b.
+  ASSERT_EQ(s.size(), 7u);
+  const double targets[] = {18, -18, 18, -18, 18, -18};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(s[k].kind, SegmentKind::rotate);
+    EXPECT_EQ(s[k].target_deg, targets[k]);
+  }
+  EXPECT_EQ(s[6].kind, SegmentKind::avalanche);
+}
+
+TEST(ProtocolRunner, CycleFollowsTheScheduleRowByRow) {
+  ProtocolSettings p;
+  p.preset = "cycle";
+  p.theta_rev = 2.0;
+  p.cycles = 2;
+  p.rate_deg_per_step = 0.5;
+  ProtocolRunner runner(build_segments(p), {}, {});
+  World w = one_disk();
+  const std::vector<Row> rows = drive(runner, w);
+  // 2/0.5 = 4 steps up, then each cycle 8 down and 8 up: 4 + 2·16 = 36 steps.
+  ASSERT_EQ(rows.size(), 36u);
+  for (int k = 0; k < 36; ++k) {
+    // Closed form of the triangle wave 0 → 2 → −2 → 2 → −2 → 2 at 0.5°/step.
+    const int s = k + 1;
+    double theta;
+    int segment, cycle;
+    if (s <= 4) {
+      theta = 0.5 * s, segment = 0, cycle = 0;
+    } else {
+      const int u = s - 4, half = (u - 1) / 8, j = u - 8 * half;
+      theta = half % 2 == 0 ? 2.0 - 0.5 * j : -2.0 + 0.5 * j;
+      segment = 1 + half;
+      cycle = 1 + half / 2;
+    }
+    // Loading while |θ| grows; the step that reaches 0 from either side is unloading.
+    const bool loading = s <= 4 || (segment % 2 == 1 ? theta < 0 : theta > 0);
+    SCOPED_TRACE("step " + std::to_string(s));
+    EXPECT_DOUBLE_EQ(rows[k].theta, theta);
+    EXPECT_EQ(rows[k].labels.segment, segment);
+    EXPECT_EQ(rows[k].labels.cycle, cycle);
+    EXPECT_EQ(rows[k].labels.branch, loading ? Branch::loading : Branch::unloading);
+  }
+  EXPECT_TRUE(runner.finished());
+}
+
+TEST(ProtocolRunner, RelaxRotatesThenHolds) {
+  ProtocolSettings p;
+  p.preset = "relax";
+  p.theta_stop = 1.0;
+  p.rate_deg_per_step = 0.3;
+  p.hold_steps = 5;
+  ProtocolRunner runner(build_segments(p), {}, {});
+  World w = one_disk();
+  const std::vector<Row> rows = drive(runner, w);
+  // ⌈1/0.3⌉ = 4 steps to land exactly on 1°, then 5 held steps.
+  ASSERT_EQ(rows.size(), 9u);
+  EXPECT_DOUBLE_EQ(rows[2].theta, 0.9);
+  EXPECT_EQ(rows[3].theta, 1.0);
+  for (int k = 4; k < 9; ++k) {
+    EXPECT_EQ(rows[k].theta, 1.0);
+    EXPECT_EQ(rows[k].labels.branch, Branch::hold);
+    EXPECT_EQ(rows[k].labels.segment, 1);
+  }
+}
+
+TEST(ProtocolRunner, AvalancheOnsetAndRestFromTheEnergy) {
+  // Onset when E_k per grain exceeds the threshold and rises; θ_a is θ_g then; rest when
+  // E_k falls below rest_energy; θ_r = θ_g − surface slope (a single flat disk: slope 0).
+  ProtocolSettings p;
+  p.preset = "tilt";
+  p.rate_deg_per_step = 0.25;
+  DetectorSettings det;
+  ProtocolRunner runner(build_segments(p), det, {});
+  World w = one_disk();
+  const double mgd = w.disks.m[0] * w.gravity * 2 * w.disks.r[0];
+  auto set_energy = [&](double e) {  // E_k per grain / (m g d) = e, as translation
+    w.disks.vx[0] = std::sqrt(2 * e * mgd / w.disks.m[0]);
+  };
+  int steps = 0;
+  while (runner.prepare_step(w)) {
+    ++steps;
+    // Quiet until 5°, a growing flow up to step 40, then a decay.
+    const double e = w.tilt_deg < 5.0 ? 0.0 : steps < 40 ? 0.02 * steps : 1e-7;
+    set_energy(e);
+    runner.after_step(w);
+    ASSERT_LT(steps, 100);
+  }
+  // 5° is reached at step 20 (0.25°/step); E_k = 0.4 > 0.01 and rising there.
+  EXPECT_DOUBLE_EQ(runner.state().theta_a, 5.0);
+  EXPECT_EQ(steps, 40);
+  EXPECT_NEAR(runner.state().theta_r, 5.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace unjam
