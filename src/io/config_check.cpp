@@ -38,9 +38,8 @@ class RangeChecker {
 
   template <class T, class E>
   void choice(std::string_view key, T& value, const Choices<E>& choices, std::string_view) {
-    for (const auto& c : choices.values)
-      if (value == c.value) return;
-    std::string given = "?";
+    if (choice_name(choices, value) != "?") return;
+    std::string given = "?";  // an enum without a name: a value cast from a bad integer
     if constexpr (std::is_same_v<T, std::string>) given = value;
     issues_.push_back({prefix_ + std::string(key), unknown_name_reason(choices, given)});
   }

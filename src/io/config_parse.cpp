@@ -255,10 +255,7 @@ class TomlReader {
     TomlReader reader(table, path + ".", state_);
     visit_segment(segment, reader);
     if (state_.problems.size() > before) return;  // with a bad kind, its keys cannot be judged
-    reader.report_unused_segment_keys(
-        std::find_if(std::begin(segment_kind_names), std::end(segment_kind_names),
-                     [&](const auto& k) { return k.value == segment.kind; })
-            ->name);
+    reader.report_unused_segment_keys(choice_name(segment_kind_choices, segment.kind));
   }
 
   const toml::table& root_;

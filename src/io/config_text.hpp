@@ -42,6 +42,14 @@ std::vector<std::string_view> choice_names(const Choices<E>& choices) {
   return names;
 }
 
+// The name of `value` among the choices; "?" if it has none.
+template <class T, class E>
+std::string_view choice_name(const Choices<E>& choices, const T& value) {
+  for (const auto& c : choices.values)
+    if (value == c.value) return c.name;
+  return "?";
+}
+
 // "unknown convergence norm 'x'; did you mean 'qm16'?" (or the list of the names).
 template <class E>
 std::string unknown_name_reason(const Choices<E>& choices, std::string_view given) {

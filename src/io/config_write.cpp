@@ -55,11 +55,8 @@ class TomlWriter {
 
   template <class T, class E>
   void choice(std::string_view key, T& value, const Choices<E>& choices, std::string_view comment) {
-    std::string name = "?";
-    if constexpr (std::is_same_v<T, std::string>) name = value;
-    for (const auto& c : choices.values)
-      if (value == c.value) name = c.name;
-    line(key, toml_string(name), comment);
+    // validate() has run: every value has its name.
+    line(key, toml_string(choice_name(choices, value)), comment);
   }
 
   void segments(std::string_view key, std::vector<Segment>& segments, std::string_view comment) {
@@ -111,11 +108,13 @@ std::string write_config(RunConfig config, const std::string& banner) {
 }  // namespace
 
 std::string default_config_toml() {
+  std::string preset = "# preset = \"quick\"";
+  preset.resize(comment_column, ' ');
   const std::string banner =
       "# unjam run configuration. Every key is optional: an absent key takes the value shown\n"
-      "# here (the defaults, which are the `paper` preset) or that of the preset named below.\n"
-      "# preset = \"quick\"             # start from a preset: " +
-      name_list(preset_names()) + "; the keys of this file override it\n";
+      "# here (the defaults, which are the `paper` preset) or that of the preset named below.\n" +
+      preset + "# start from a preset: " + name_list(preset_names()) +
+      "; the keys of this file override it\n";
   return write_config(default_config(), banner);
 }
 
