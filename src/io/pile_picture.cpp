@@ -57,11 +57,13 @@ void draw_chains(RasterImage& image, const World& world, const Frame& f, const P
     for (const Contact& c : world.contacts) {
       if (c.rn <= 0 || (c.status == ContactStatus::slide) != critical) continue;
       const Vec2 b = world.disks.centre(c.b);
+      const bool wall = c.a >= n;  // a butt cap ends the chain on the wall, not beyond it
       const Vec2 a =
-          c.a < n ? world.disks.centre(c.a) : world.box.project(static_cast<Wall>(c.a - n), b);
+          wall ? world.box.project(static_cast<Wall>(c.a - n), b) : world.disks.centre(c.a);
       const double width = std::min(s.chain_width * c.rn / mean_rn, s.max_chain_width) * d_px;
       image.draw_line(f.px(a.x), f.py(a.y), f.px(b.x), f.py(b.y), width,
-                      critical ? kCritical : kChain);
+                      critical ? kCritical : kChain,
+                      wall ? RasterImage::Cap::butt : RasterImage::Cap::round);
     }
   }
 }

@@ -16,8 +16,8 @@ struct PictureSettings {
   int width_px = 1600;           // image width [px]; the height follows the pile's height
   double margin = 0.02;          // blank border on every side [fraction of the box length L]
   bool fill_disks = true;        // light fill and outline, or the outline only
-  double chain_width = 0.25;     // chain width at N = ⟨N⟩ [mean diameters]
-  double max_chain_width = 0.8;  // chain width cap [mean diameters]
+  double chain_width = 0.15;     // chain width at N = ⟨N⟩ [mean diameters]
+  double max_chain_width = 0.5;  // chain width cap [mean diameters]
 };
 
 // The picture as an image. The frame spans x ∈ [−m, L + m] and y ∈ [−m, y_top + m] with

@@ -12,15 +12,39 @@
 namespace unjam {
 namespace {
 
+// |(x, y)| [px]; std::hypot is several times slower and its overflow care is not needed here.
+double distance(double x, double y) {
+  return std::sqrt(x * x + y * y);
+}
+
 double coverage_of(double signed_distance) {
   return std::clamp(0.5 - signed_distance, 0.0, 1.0);
 }
 
-// Distance from p to the segment [a, b] [px].
-double segment_distance(double px, double py, double ax, double ay, double bx, double by) {
-  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
-  const double s = len2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - (ax + s * dx), py - (ay + s * dy));
+// Position of p relative to the segment [a, b]: `along` the axis from a [px] (0 at a, `length`
+// at b) and `across` it (distance to the axis line) [px].
+struct SegmentCoordinates {
+  double along, across, length;
+};
+
+SegmentCoordinates segment_coordinates(double px, double py, double ax, double ay, double bx,
+                                       double by) {
+  const double dx = bx - ax, dy = by - ay, length = distance(dx, dy);
+  if (length == 0) return {0.0, distance(px - ax, py - ay), 0.0};
+  const double along = ((px - ax) * dx + (py - ay) * dy) / length;
+  const double across = std::abs((px - ax) * dy - (py - ay) * dx) / length;
+  return {along, across, length};
+}
+
+// Signed distance to a segment of half-width `half` with round caps (a stadium) [px].
+double round_cap_distance(const SegmentCoordinates& s, double half) {
+  const double beyond = s.along < 0 ? -s.along : s.along > s.length ? s.along - s.length : 0.0;
+  return distance(beyond, s.across) - half;
+}
+
+// Signed distance to the rectangle of half-width `half` with butt caps [px].
+double butt_cap_distance(const SegmentCoordinates& s, double half) {
+  return std::max({s.across - half, -s.along, s.along - s.length});
 }
 
 }  // namespace
@@ -64,22 +88,25 @@ void RasterImage::paint(double x0, double y0, double x1, double y1, Rgb colour, 
 void RasterImage::fill_disk(double cx, double cy, double radius, Rgb colour) {
   const double e = radius + 1;
   paint(cx - e, cy - e, cx + e, cy + e, colour,
-        [&](double x, double y) { return coverage_of(std::hypot(x - cx, y - cy) - radius); });
+        [&](double x, double y) { return coverage_of(distance(x - cx, y - cy) - radius); });
 }
 
 void RasterImage::stroke_circle(double cx, double cy, double radius, double line_width,
                                 Rgb colour) {
   const double e = radius + 0.5 * line_width + 1;
   paint(cx - e, cy - e, cx + e, cy + e, colour, [&](double x, double y) {
-    return coverage_of(std::abs(std::hypot(x - cx, y - cy) - radius) - 0.5 * line_width);
+    return coverage_of(std::abs(distance(x - cx, y - cy) - radius) - 0.5 * line_width);
   });
 }
 
-void RasterImage::draw_line(double x0, double y0, double x1, double y1, double width, Rgb colour) {
-  const double e = 0.5 * width + 1;
+void RasterImage::draw_line(double x0, double y0, double x1, double y1, double width, Rgb colour,
+                            Cap cap) {
+  const double half = 0.5 * width, e = half + 1;
   paint(std::min(x0, x1) - e, std::min(y0, y1) - e, std::max(x0, x1) + e, std::max(y0, y1) + e,
         colour, [&](double x, double y) {
-          return coverage_of(segment_distance(x, y, x0, y0, x1, y1) - 0.5 * width);
+          const SegmentCoordinates s = segment_coordinates(x, y, x0, y0, x1, y1);
+          return coverage_of(cap == Cap::round ? round_cap_distance(s, half)
+                                               : butt_cap_distance(s, half));
         });
 }
 
@@ -89,6 +116,7 @@ std::vector<std::uint8_t> RasterImage::encode_png() const {
   image.width = static_cast<png_uint_32>(width_);
   image.height = static_cast<png_uint_32>(height_);
   image.format = PNG_FORMAT_RGB;
+  image.flags = PNG_IMAGE_FLAG_FAST;  // faster zlib settings; the file is somewhat larger
   png_alloc_size_t size = 0;
   // First call measures, second writes (libpng's simplified API).
   if (png_image_write_to_memory(&image, nullptr, &size, 0, rgb_.data(), 0, nullptr) == 0)

@@ -29,8 +29,10 @@ class RasterImage {
 
   void fill_disk(double cx, double cy, double radius, Rgb colour);
   void stroke_circle(double cx, double cy, double radius, double line_width, Rgb colour);
-  // A segment of the given width with round caps.
-  void draw_line(double x0, double y0, double x1, double y1, double width, Rgb colour);
+  enum class Cap { round, butt };
+  // A segment of the given width; butt caps end it square at its end points.
+  void draw_line(double x0, double y0, double x1, double y1, double width, Rgb colour,
+                 Cap cap = Cap::round);
 
   // The image as a PNG file's bytes (8-bit RGB); IoError if libpng fails.
   std::vector<std::uint8_t> encode_png() const;

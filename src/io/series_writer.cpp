@@ -1,6 +1,7 @@
 #include "series_writer.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -33,7 +34,7 @@ std::FILE* open_or_throw(const fs::path& path, const char* mode) {
   return f;
 }
 
-// The header line and the byte before `byte_length` of an existing series, checked.
+// Checks that an existing series starts with `header` and that `byte_length` ends a row in it.
 void check_resumable(const fs::path& path, const std::string& header, std::uint64_t byte_length) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
@@ -88,6 +89,11 @@ void SeriesWriter::write_row(std::span<const double> values) {
   }
   line += '\n';
   append(line);
+}
+
+void SeriesWriter::sync() {
+  if (std::fflush(file_.get()) != 0 || ::fsync(::fileno(file_.get())) != 0)
+    throw IoError(fmt::format("cannot sync series {}: {}", path_.string(), std::strerror(errno)));
 }
 
 void SeriesWriter::append(const std::string& text) {

@@ -27,6 +27,9 @@ class SeriesWriter {
 
   // Appends one row (one value per column, std::invalid_argument otherwise) and flushes it.
   void write_row(std::span<const double> values);
+  // Forces the rows written so far to the disk (fsync): call it before recording byte_length()
+  // in a checkpoint, so that a machine crash cannot leave the file shorter than recorded.
+  void sync();
   // Bytes in the file so far, header included.
   std::uint64_t byte_length() const { return length_; }
   const std::vector<std::string>& columns() const { return columns_; }

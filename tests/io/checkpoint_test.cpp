@@ -37,6 +37,7 @@ TEST(Checkpoint, RoundTripIsBitExact) {
   EXPECT_TRUE(has_checkpoint(dir.path()));
   const LoadedCheckpoint back = load_checkpoint(dir.path());
   EXPECT_EQ(test::hash_world(back.world), test::hash_world(world));
+  EXPECT_EQ(state_hash(back.world), state_hash(world));  // the hash the run layer checks
   EXPECT_EQ(back.run_state, kRunState);
   EXPECT_EQ(back.generation, 0);
   EXPECT_EQ(back.sequence, 1u);

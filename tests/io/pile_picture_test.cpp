@@ -86,13 +86,19 @@ TEST(PilePicture, ChainsDisksWallsAndBackgroundWhereExpected) {
   auto at = [&](double x, double y) {
     return d.at(static_cast<int>((x + m) * scale), static_cast<int>((top + m - y) * scale));
   };
-  // Chains are 0.25 d̄ = 0.5 mm ≈ 24 px wide at N = ⟨N⟩: full coverage on their axis.
+  // Chains are 0.15 d̄ = 0.3 mm ≈ 14 px wide at N = ⟨N⟩: full coverage on their axis.
   EXPECT_EQ(at(4e-3, 1e-3), (Rgb{20, 20, 20}));       // A–B, stick
   EXPECT_EQ(at(8e-3, 1e-3), (Rgb{210, 30, 30}));      // C–D, sliding: critical colour
   EXPECT_EQ(at(9e-3, 0.5e-3), (Rgb{20, 20, 20}));     // D to its foot on the bottom wall
   EXPECT_EQ(at(5e-3, 1.6e-3), (Rgb{222, 222, 222}));  // inside B, 0.6 mm off any chain
   EXPECT_EQ(at(11e-3, 0.0), (Rgb{60, 60, 60}));       // bottom wall
   EXPECT_EQ(at(1e-3, 2.2e-3), (Rgb{255, 255, 255}));  // above the pile, away from the walls
+  // The chain of D ends square on the wall axis: the pixel whose centre is 5.5–6.5 px below
+  // that axis is past the wall's half-width (0.1 d̄ / 2 ≈ 4.8 px) and would be inside a round
+  // cap (7.2 px); it must be background.
+  const double wall_axis = (top + m) * scale;
+  const int below = static_cast<int>(std::ceil(wall_axis + 5.0));
+  EXPECT_EQ(d.at(static_cast<int>((9e-3 + m) * scale), below), (Rgb{255, 255, 255}));
 }
 
 TEST(PilePicture, RejectsNonPositiveWidth) {

@@ -59,6 +59,8 @@ TEST(SeriesWriter, ByteLengthIsTheFileSizeAfterEveryRow) {
     w.write_row(row(k));
     EXPECT_EQ(w.byte_length(), std::filesystem::file_size(dir / "s.csv"));
   }
+  w.sync();
+  EXPECT_EQ(w.byte_length(), std::filesystem::file_size(dir / "s.csv"));
 }
 
 // A run interrupted after row 6 with its checkpoint taken after row 4 resumes from there; the

@@ -20,6 +20,7 @@ TEST(SnapshotHdf5, RoundTripIsBitExact) {
   write_snapshot(dir / "s.h5", world, kH);
   const Snapshot back = read_snapshot(dir / "s.h5");
   EXPECT_EQ(test::hash_world(back.world), test::hash_world(world));
+  EXPECT_EQ(state_hash(back.world), state_hash(world));  // the hash the run layer checks
   EXPECT_EQ(back.h, kH);
   EXPECT_EQ(back.world.contacts.size(), world.contacts.size());
 }

@@ -8,31 +8,28 @@
 namespace unjam {
 namespace {
 
-// The .vtp and .pvd parse as XML (Python's ElementTree) and hold the expected arrays with the
-// expected lengths and values: those of the HDF5 snapshot of the same World (check_vtk.py).
-TEST(VtkWriter, VtpAndPvdParseAndMatchTheSnapshot) {
-  const test::ScratchDir dir("vtk");
-  const World world = test::make_test_world(71, 45, 64);  // 16 of the contacts with walls
+// Writes the .vtp, the snapshot of the same World and a .pvd of three entries, then runs
+// check_vtk.py: the files parse as XML (Python's ElementTree) and hold the expected arrays with
+// the expected lengths and values, those of the snapshot read by h5py.
+int write_and_check(const test::ScratchDir& dir, const World& world) {
   write_vtp(dir / "pile_1.vtp", world, 2e-4);
   write_snapshot(dir / "pile_1.h5", world, 2e-4);
   const std::vector<PvdEntry> entries = {
-      {0.0, "pile_0.vtp"}, {0.1, "pile_1.vtp"}, {22.5, "a&b.vtp"}};
+      {0.0, "pile_0.vtp"}, {0.1, "pile_1.vtp"}, {22.5, "a&b.vtp"}};  // as check_vtk.py expects
   write_pvd(dir / "pile.pvd", entries);
-  const std::string args = (dir / "pile_1.vtp").string() + " " + (dir / "pile.pvd").string() + " " +
-                           (dir / "pile_1.h5").string();
-  EXPECT_EQ(test::run_python_check("check_vtk.py", args), 0);
+  return test::run_python_check("check_vtk.py", (dir / "pile_1.vtp").string() + " " +
+                                                    (dir / "pile.pvd").string() + " " +
+                                                    (dir / "pile_1.h5").string());
+}
+
+TEST(VtkWriter, VtpAndPvdParseAndMatchTheSnapshot) {
+  const test::ScratchDir dir("vtk");
+  EXPECT_EQ(write_and_check(dir, test::make_test_world(71, 45, 64)), 0);  // 16 wall contacts
 }
 
 TEST(VtkWriter, WorldWithoutContactsIsValid) {
   const test::ScratchDir dir("vtk_empty");
-  const World world = test::make_test_world(72, 5, 0);
-  write_vtp(dir / "pile_1.vtp", world, 2e-4);
-  write_snapshot(dir / "pile_1.h5", world, 2e-4);
-  write_pvd(dir / "pile.pvd",
-            std::vector<PvdEntry>{{0.0, "pile_0.vtp"}, {0.1, "pile_1.vtp"}, {22.5, "a&b.vtp"}});
-  const std::string args = (dir / "pile_1.vtp").string() + " " + (dir / "pile.pvd").string() + " " +
-                           (dir / "pile_1.h5").string();
-  EXPECT_EQ(test::run_python_check("check_vtk.py", args), 0);
+  EXPECT_EQ(write_and_check(dir, test::make_test_world(72, 5, 0)), 0);
 }
 
 }  // namespace
