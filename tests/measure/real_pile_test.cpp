@@ -10,7 +10,6 @@
 #include "deposition.hpp"
 #include "energy.hpp"
 #include "moreau_jean.hpp"
-#include "networks.hpp"
 #include "stress.hpp"
 #include "surface.hpp"
 
@@ -84,20 +83,30 @@ void expect_walls_carry_weight_and_stress_balances_gravity(const World& w) {
 
 // θ_g = 0: box and gravity are symmetric under x → L − x, so σ_T averages to 0 over deposits and
 // one deposit keeps the shear of its disorder and of its surface slope (±1–3° for so small a
-// pile). Over seeds 1–10 of this set-up |σ_T/σ_N| ≤ 0.04 (standard deviation 0.022):
-// tolerance 0.08. These piles are nearly isotropic, K = σ_xx/σ_yy ≈ 0.76–1.05, so Ψ is ill
-// conditioned: with K ≈ 0.85 a ratio of ±0.04 turns the major axis by ½ atan(0.08/0.15) ≈ 14°
-// (over the seeds 8 of 10 are within 11°): tolerance 15°.
+// pile). With ~600 active contacts each adding a shear f_x l_y of either sign of order 0.3 of its
+// f_y l_y, σ_T/σ_N ~ 0.3/√600 ≈ 0.012; seeds 1–10 of this set-up gave |σ_T/σ_N| ≤ 0.045:
+// tolerance 0.08.
+// Ψ ≈ 0 is only as sharp as the pile is anisotropic: in the frame (t_S, n_S),
+// tan 2Ψ = −2σ_T / (σ_N − σ_tt), and these piles are nearly isotropic (K = σ_tt/σ_N ≈ 0.75–1.05
+// over seeds 1–10), so a shear ratio within the 0.08 above allows |Ψ| up to
+// ½ atan2(0.16, 1 − K): 14° at K = 0.85, 38° at K = 0.96. That is the tolerance, from the
+// measured K; if σ_tt ≥ σ_N the major axis lies along the surface and Ψ tells nothing.
 // Then gravity turns to 10° at 0.01°/step: the pile shears downhill, σ_T/σ_N > 0 and Ψ < 0, of
-// the order of the paper's 0.8 tan 10° = 0.14. Over seeds 1–10 the ratio is 0.012–0.113 (mean
-// 0.078: the thin pile's side walls take a larger share of the load, see docs/observables.md):
-// the band [0.035, 0.28] is "within a factor 4 below, 2 above" the paper's value.
+// the order of the paper's 0.8 tan 10° = 0.14: within a factor 4 below (the side walls of this
+// thin pile carry more of the downhill load than the paper's; seeds 1–10 gave 0.012–0.113, mean
+// 0.078) and 2 above, [0.035, 0.28].
 void expect_stress_ratio_and_psi_on_first_loading(World w) {
   const StepSettings s = paper_step(w);
   const SurfaceStress flat = pile_stress(w, s.h);
   std::printf("theta_g 0: stress_ratio %.4f psi %.2f deg\n", flat.ratio, flat.psi_deg);
   EXPECT_NEAR(flat.ratio, 0.0, 0.08);
-  EXPECT_NEAR(flat.psi_deg, 0.0, 15.0);
+  const Vec2 n_s = surface_normal(free_surface(w.disks, w.box, MeasureSettings{}));
+  const Tensor2 sigma = love_weber_stress(w, s.h, 1.0);  // V cancels in K
+  const double k =
+      dot(surface_tangent(n_s), apply(sigma, surface_tangent(n_s))) / dot(n_s, apply(sigma, n_s));
+  const double psi_tolerance = 0.5 * rad_to_deg(std::atan2(2 * 0.08, 1 - k));
+  std::printf("theta_g 0: K %.3f, Psi tolerance %.1f deg\n", k, psi_tolerance);
+  EXPECT_NEAR(flat.psi_deg, 0.0, psi_tolerance);
   MoreauJean engine;
   for (int i = 0; i < 1000; ++i) {
     w.tilt_deg = 0.01 * (i + 1);
