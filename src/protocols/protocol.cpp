@@ -10,7 +10,8 @@ Segment rotate(double target, double rate) { return {SegmentKind::rotate, target
 std::vector<Segment> build_segments(const ProtocolSettings& s) {
   const double rate = s.rate_deg_per_step;
   if (s.preset == "deposit") return {};  // the pile's own settling only
-  if (s.preset == "tilt") return {{SegmentKind::avalanche, 0.0, rate, 0}};
+  const Segment avalanche{SegmentKind::avalanche, s.theta_max, rate, 0};
+  if (s.preset == "tilt") return {avalanche};
   if (s.preset == "relax")
     return {rotate(s.theta_stop, rate), {SegmentKind::hold, 0.0, 0.0, s.hold_steps}};
   if (s.preset == "custom") return s.segments;
@@ -24,7 +25,7 @@ std::vector<Segment> build_segments(const ProtocolSettings& s) {
   // Fig. 3b: from −θ_rev, load towards the avalanche.
   if (s.final_avalanche) {
     segments.push_back(rotate(-s.theta_rev, rate));
-    segments.push_back({SegmentKind::avalanche, 0.0, rate, 0});
+    segments.push_back(avalanche);
   }
   return segments;
 }

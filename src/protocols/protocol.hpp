@@ -10,13 +10,14 @@ namespace unjam {
 enum class SegmentKind {
   rotate,     // θ_g to target_deg at rate_deg_per_step (the sign follows the direction)
   hold,       // θ_g fixed for `steps` steps (relaxation)
-  avalanche,  // rotate at rate_deg_per_step until avalanche onset, then hold until rest
+  avalanche,  // rotate at rate_deg_per_step until avalanche onset, then hold until rest;
+              // target_deg > 0 is the angle where the search gives up (theta_max)
   settle,     // θ_g fixed until rest (deposition), at most `steps` steps
 };
 
 struct Segment {
   SegmentKind kind = SegmentKind::hold;
-  double target_deg = 0.0;          // rotate: target θ_g [°]
+  double target_deg = 0.0;          // rotate: target θ_g; avalanche: give-up angle [°]
   double rate_deg_per_step = 0.0;   // rotate, avalanche: |dθ_g| per step [°], > 0
   std::int64_t steps = 0;           // hold: duration; settle: cap [steps]
 };

@@ -96,7 +96,9 @@ bool ProtocolRunner::segment_over(const Segment& seg, const World& world) const 
     case SegmentKind::settle:
       return state_.at_rest || (seg.steps > 0 && state_.segment_step >= seg.steps);
     case SegmentKind::avalanche:
-      return state_.at_rest;
+      // No onset up to the give-up angle (if any): θ_a and θ_r stay undefined (NaN).
+      return state_.at_rest ||
+             (!state_.avalanching && seg.target_deg > 0 && world.tilt_deg >= seg.target_deg);
   }
   return true;
 }

@@ -38,6 +38,9 @@ bool summary_says_complete(const RunPaths& paths) {
 
 void create_run(const RunConfig& config, const std::filesystem::path& dir, const RunOptions& options) {
   validate(config);
+  if (!config.pile_file.empty() && std::filesystem::path(config.pile_file).is_absolute() &&
+      !std::filesystem::exists(config.pile_file))
+    throw ConfigError("", 0, "pile.file", "no such file: " + config.pile_file);
   if (std::filesystem::exists(dir)) {
     if (!options.force)
       throw IoError("run directory " + dir.string() +

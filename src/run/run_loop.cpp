@@ -154,6 +154,9 @@ void RunLoop::write_snapshot(const std::string& stem) {
 
 void RunLoop::write_checkpoint() {
   state_.protocol = protocol_.state();
+  // The series must be on disk before a checkpoint that records their lengths.
+  series_->sync();
+  timing_->sync();
   state_.series_bytes = series_->byte_length();
   state_.timing_bytes = timing_->byte_length();
   save_checkpoint(paths_.checkpoints(), world_, encode_run_state(state_));
