@@ -16,9 +16,9 @@ struct BodyVelocity {
 };
 
 struct ContactProblem {
-  double h = 0;                       // time step [s]
-  std::vector<BodyVelocity> bodies;   // velocities: free on input, final on output
-  std::vector<Contact> contacts;      // impulses: warm start on input, solution on output
+  double h = 0;                      // time step [s]
+  std::vector<BodyVelocity> bodies;  // velocities: free on input, final on output
+  std::vector<Contact> contacts;     // impulses: warm start on input, solution on output
 };
 
 }  // namespace unjam

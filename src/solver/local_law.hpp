@@ -27,12 +27,22 @@ struct LocalSolution {
   ContactStatus status;
 };
 
-// Exact solution from the trial impulses (R_n*, R_t*), friction coefficient μ ≥ 0.
+// Exact solution from the trial impulses (R_n*, R_t*), friction coefficient μ ≥ 0:
+//   open  if R_n* ≤ 0:        R = 0;
+//   stick if |R_t*| ≤ μR_n*:  R = R*;
+//   slide otherwise:          R = (R_n*, μR_n* sign R_t*).
+// Written with selects rather than early returns: in a moving pile the branch of neighbouring
+// contacts is unpredictable, and a mispredicted branch in the sweep costs more than evaluating
+// both sides. The values are the same as the enumeration's for every input (NaN included).
 inline LocalSolution project_coulomb(double rn_trial, double rt_trial, double mu) {
-  if (rn_trial <= 0.0) return {0.0, 0.0, ContactStatus::open};
+  const bool open = rn_trial <= 0.0;
   const double limit = mu * rn_trial;
-  if (std::abs(rt_trial) <= limit) return {rn_trial, rt_trial, ContactStatus::stick};
-  return {rn_trial, std::copysign(limit, rt_trial), ContactStatus::slide};
+  const bool stick = std::abs(rt_trial) <= limit;
+  const double rt = stick ? rt_trial : std::copysign(limit, rt_trial);
+  const ContactStatus status = open    ? ContactStatus::open
+                               : stick ? ContactStatus::stick
+                                       : ContactStatus::slide;
+  return {open ? 0.0 : rn_trial, open ? 0.0 : rt, status};
 }
 
 struct LocalProblem {

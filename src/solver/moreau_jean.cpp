@@ -12,6 +12,26 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
+// Detection at q_m must catch every pair that can touch before the next detection, at
+// q_m' = q_{i+1} + (1 − θ) h v_{i+1} = q_m + h v_{i+1}: a pair first seen overlapping stays
+// overlapped (overlaps are not pushed out). A fixed alert distance misses fast grains (a disk
+// falling 0.1 m moves 0.1 d in a step), so the alert grows by the distance two grains can close
+// in one step at the largest speed, 2 h v_max, with v_max over the velocities before and after
+// gravity. (2θh, the closing until q_{i+1} only, leaves the last (1 − θ)h uncovered.) A pair
+// detected with a positive gap costs nothing physically: the gap term of the contact law lets
+// it close freely. Static piles keep the plain alert distance.
+DetectionSettings MoreauJean::swept_detection(const World& w, const StepSettings& s) const {
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < w.disks.size(); ++i) {
+    const BodyVelocity& f = problem_.bodies[i];
+    v2 = std::max({v2, w.disks.vx[i] * w.disks.vx[i] + w.disks.vy[i] * w.disks.vy[i],
+                   f.vx * f.vx + f.vy * f.vy});
+  }
+  DetectionSettings d = s.detection;
+  d.alert += 2.0 * s.h * std::sqrt(v2);
+  return d;
+}
+
 void MoreauJean::predict(const World& w, const StepSettings& s) {
   const Disks& d = w.disks;
   const std::size_t n = d.size();
@@ -56,7 +76,7 @@ StepStats MoreauJean::step(World& w, const StepSettings& s) {
   };
   predict(w, s);
   lap(Stage::predict);
-  detect_contacts(w.disks, xm_, ym_, w.box, s.detection, broad_phase_, problem_.contacts);
+  detect_contacts(w.disks, xm_, ym_, w.box, swept_detection(w, s), broad_phase_, problem_.contacts);
   lap(Stage::detect);
   stats.warm_started = warm_start(w.contacts, problem_.contacts);
   stats.contacts = problem_.contacts.size();
@@ -65,7 +85,7 @@ StepStats MoreauJean::step(World& w, const StepSettings& s) {
   lap(Stage::warm_start);
   SolverSettings solver = s.solver;
   solver.shuffle_seed = mix_seed(s.solver.shuffle_seed, static_cast<std::uint64_t>(w.step));
-  stats.solve = solve_contacts(problem_, solver);
+  stats.solve = solve_contacts(problem_, solver, workspace_);
   lap(Stage::solve);
   integrate(w, s);
   w.contacts.swap(problem_.contacts);

@@ -1,7 +1,7 @@
 // One time step of the Moreau–Jean θ-method with detection at the predicted configuration
 // (SPEC §2.1). The stages, in order (enum Stage mirrors them):
 //   1. predict          v_free = v_i + h M⁻¹ F_ext;  q_m = q_i + (1 − θ) h v_i
-//   2. detect_contacts  contacts with gap g_m < alert at q_m, frames, W blocks
+//   2. detect_contacts  contacts with gap g_m < alert + 2h v_max at q_m, frames, W blocks
 //   3. warm_start       impulses of the same pairs at the previous step
 //   4. solve_contacts   NLGS for the impulses R
 //   5. integrate        v_{i+1} = v_free + M⁻¹ H R;  q_{i+1} = q_m + θ h v_{i+1}
@@ -19,9 +19,9 @@
 namespace unjam {
 
 struct StepSettings {
-  double h = 2e-4;             // time step [s]
-  double theta = 0.5;          // θ of the θ-method [-]
-  DetectionSettings detection; // alert distance [m] and friction coefficients
+  double h = 2e-4;              // time step [s]
+  double theta = 0.5;           // θ of the θ-method [-]
+  DetectionSettings detection;  // alert distance [m] and friction coefficients
   SolverSettings solver;
 };
 
@@ -45,11 +45,13 @@ class MoreauJean {
 
  private:
   void predict(const World& world, const StepSettings& s);
+  DetectionSettings swept_detection(const World& world, const StepSettings& s) const;
   void integrate(World& world, const StepSettings& s) const;
 
   BroadPhase broad_phase_;
   std::vector<double> xm_, ym_, phim_;  // q_m
   ContactProblem problem_;
+  SolverWorkspace workspace_;
   bool capture_ = false;
   std::optional<ContactProblem> captured_;
 };

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
+#include "box.hpp"
 #include "local_law.hpp"
 #include "rng.hpp"
 
@@ -12,6 +14,8 @@ namespace unjam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using SweepContact = SolverWorkspace::SweepContact;
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -20,65 +24,194 @@ struct LocalVelocity {
   double un, ut;
 };
 
-inline LocalVelocity local_velocity(const Contact& c, const BodyVelocity& A, const BodyVelocity& B) {
+// u_n = (v_b − v_a)·n,  u_t = (v_b − v_a)·t − r_a ω_a − r_b ω_b  (SPEC §2.2). C is Contact or
+// SweepContact: both carry the frame and lever arms under the same names.
+template <class C>
+inline LocalVelocity local_velocity(const C& c, const BodyVelocity& A, const BodyVelocity& B) {
   const double dvx = B.vx - A.vx, dvy = B.vy - A.vy;
   return {dvx * c.nx + dvy * c.ny, dvy * c.nx - dvx * c.ny - c.ra * A.w - c.rb * B.w};
 }
 
+// The same for a wall contact, whose body a is immovable (all zero) and has no lever arm: the
+// terms of a are exact zeros (B.vx − (+0) = B.vx, and r_a ω_a = +0), so dropping them gives the
+// same bits as local_velocity.
+inline LocalVelocity wall_local_velocity(const SweepContact& c, const BodyVelocity& B) {
+  return {B.vx * c.nx + B.vy * c.ny, B.vy * c.nx - B.vx * c.ny - c.rb * B.w};
+}
+
 // Trial impulses R* = R − W⁻¹ (u + gap term): the impulses that zero the local velocity.
-inline LocalSolution local_solution(const Contact& c, LocalVelocity u, double inv_h) {
-  const double rn_trial = c.rn - (u.un + std::max(0.0, c.gap * inv_h)) * c.inv_w_nn;
+template <class C>
+inline LocalSolution local_solution(const C& c, LocalVelocity u, double gap_term) {
+  const double rn_trial = c.rn - (u.un + gap_term) * c.inv_w_nn;
   const double rt_trial = c.rt - u.ut * c.inv_w_tt;
   return project_coulomb(rn_trial, rt_trial, c.mu);
 }
 
-// Adds the impulse change (drn, drt) of contact c to the velocities of its two bodies.
-inline void apply_impulse(const Contact& c, double drn, double drt, BodyVelocity& A,
-                          BodyVelocity& B) {
-  const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
+// The relaxed new impulses R ← ω R_local + (1 − ω) R.
+struct Impulse {
+  double rn, rt;
+};
+inline Impulse relaxed(const SweepContact& c, const LocalSolution& s, double omega) {
+  return {omega * s.rn + (1.0 - omega) * c.rn, omega * s.rt + (1.0 - omega) * c.rt};
+}
+
+// Adds the impulse change (drn, drt) of contact c to the velocity of its body b (the impulse acts
+// on b as R_n n + R_t t, with torque −r_b R_t).
+template <class C>
+inline void push_b(const C& c, double px, double py, double drt, BodyVelocity& B) {
   B.vx += B.inv_m * px;
   B.vy += B.inv_m * py;
   B.w -= c.cb * drt;
+}
+
+// ... and the opposite to body a (torque −r_a R_t as well).
+template <class C>
+inline void push_a(const C& c, double px, double py, double drt, BodyVelocity& A) {
   A.vx -= A.inv_m * px;
   A.vy -= A.inv_m * py;
   A.w -= c.ca * drt;
 }
 
-inline void update_contact(Contact& c, BodyVelocity* bodies, double inv_h, double omega) {
+inline void update_pair(SweepContact& c, ContactStatus& status, BodyVelocity* bodies,
+                        double omega) {
   BodyVelocity& A = bodies[c.a];
   BodyVelocity& B = bodies[c.b];
-  const LocalSolution s = local_solution(c, local_velocity(c, A, B), inv_h);
-  const double rn = omega * s.rn + (1.0 - omega) * c.rn;
-  const double rt = omega * s.rt + (1.0 - omega) * c.rt;
-  apply_impulse(c, rn - c.rn, rt - c.rt, A, B);
-  c.rn = rn;
-  c.rt = rt;
-  c.status = s.status;
+  const LocalSolution s = local_solution(c, local_velocity(c, A, B), c.gap_term);
+  const Impulse r = relaxed(c, s, omega);
+  const double drn = r.rn - c.rn, drt = r.rt - c.rt;
+  const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
+  push_b(c, px, py, drt, B);
+  push_a(c, px, py, drt, A);
+  c.rn = r.rn;
+  c.rt = r.rt;
+  status = s.status;
 }
 
-void sweep(ContactProblem& p, const std::vector<std::uint32_t>& order, double omega) {
-  const double inv_h = 1.0 / p.h;
-  BodyVelocity* bodies = p.bodies.data();
-  Contact* contacts = p.contacts.data();
-  if (order.empty()) {
-    for (std::size_t k = 0; k < p.contacts.size(); ++k) update_contact(contacts[k], bodies, inv_h, omega);
-  } else {
-    for (std::uint32_t k : order) update_contact(contacts[k], bodies, inv_h, omega);
+// A wall contact leaves the wall's velocity at zero (it would add 0 · p), so it is not written:
+// wall contacts then share no data, and the sweep does not wait on the wall body.
+inline void update_wall(SweepContact& c, ContactStatus& status, BodyVelocity* bodies,
+                        double omega) {
+  BodyVelocity& B = bodies[c.b];
+  const LocalSolution s = local_solution(c, wall_local_velocity(c, B), c.gap_term);
+  const Impulse r = relaxed(c, s, omega);
+  const double drn = r.rn - c.rn, drt = r.rt - c.rt;
+  const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
+  push_b(c, px, py, drt, B);
+  c.rn = r.rn;
+  c.rt = r.rt;
+  status = s.status;
+}
+
+void sweep(SolverWorkspace& ws, BodyVelocity* bodies, std::int32_t n_disks, double omega) {
+  SweepContact* c = ws.sweep.data();
+  ContactStatus* status = ws.status.data();
+  const std::size_t n = ws.sweep.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (c[k].a < n_disks) {
+      update_pair(c[k], status[k], bodies, omega);
+    } else {
+      update_wall(c[k], status[k], bodies, omega);
+    }
   }
 }
 
-std::vector<std::uint32_t> sweep_order(std::size_t n, const SolverSettings& s) {
-  std::vector<std::uint32_t> order;
-  if (!s.shuffle) return order;
+// The visiting order of SPEC §2.4: the contacts' own order, or a seeded Fisher–Yates shuffle.
+void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uint32_t>& order) {
   order.resize(n);
   std::iota(order.begin(), order.end(), 0u);
+  if (!s.shuffle) return;
   Rng rng(s.shuffle_seed);
   for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
-  return order;
 }
 
+// Schedule of the sweep. Gauss–Seidel visits the contacts one after the other in the visiting
+// order; two contacts that share no body read and write disjoint data, so exchanging them
+// changes no bit of the result. Only the order of contacts sharing a body matters. Give each
+// contact the level 1 + max(level of the last earlier contact on body a, on body b) (walls,
+// never written, do not count): contacts sharing a body get increasing levels, contacts of one
+// level share no body. Visiting by (level, visiting position) is then the same Gauss–Seidel
+// sweep, bit for bit, but consecutive updates are independent, so the processor overlaps them
+// instead of waiting for each velocity update to reach the next contact. Within a level the
+// disk–disk contacts come first, then the wall contacts, so that the branch between the two
+// kinds of update is taken in long runs.
+//   Rejected: colouring the contacts into independent sets (changes the Gauss–Seidel order, so
+// the results and the convergence), and a plain visiting-order sweep (each update waits
+// ~40 cycles for the one before on a shared body).
+void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
+  const std::size_t n = p.contacts.size();
+  ws.last.assign(p.bodies.size(), 0);
+  ws.key.resize(n);
+  std::uint32_t max_key = 0;
+  for (std::size_t pos = 0; pos < n; ++pos) {
+    const Contact& c = p.contacts[ws.order[pos]];
+    const bool wall = c.a >= n_disks;
+    const std::uint32_t level = std::max(wall ? 0u : ws.last[c.a], ws.last[c.b]) + 1;
+    if (!wall) ws.last[c.a] = level;
+    ws.last[c.b] = level;
+    ws.key[pos] = 2 * level + (wall ? 1 : 0);
+    max_key = std::max(max_key, ws.key[pos]);
+  }
+  // Stable counting sort of the visiting positions by key.
+  ws.start.assign(max_key + 2, 0);
+  for (std::uint32_t key : ws.key) ++ws.start[key + 1];
+  for (std::size_t k = 1; k < ws.start.size(); ++k) ws.start[k] += ws.start[k - 1];
+  ws.position.resize(n);
+  for (std::size_t pos = 0; pos < n; ++pos) ws.position[ws.order[pos]] = ws.start[ws.key[pos]]++;
+}
+
+// Copies the contacts into the sweep's layout, in schedule order, with max(0, g_m/h) and the W
+// blocks of the check pass computed once for the solve.
+void load(const ContactProblem& p, SolverWorkspace& ws) {
+  const std::size_t n = p.contacts.size();
+  const double inv_h = 1.0 / p.h;
+  ws.sweep.resize(n);
+  ws.status.resize(n);
+  ws.w_nn.resize(n);
+  ws.w_tt.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Contact& c = p.contacts[k];
+    const std::uint32_t at = ws.position[k];
+    ws.sweep[at] = {
+        c.a,  c.b,        c.nx,       c.ny, c.ra, c.rb, c.ca, c.cb, std::max(0.0, c.gap * inv_h),
+        c.mu, c.inv_w_nn, c.inv_w_tt, c.rn, c.rt};
+    ws.status[at] = c.status;
+    ws.w_nn[k] = c.w_nn();
+    ws.w_tt[k] = c.w_tt();
+  }
+}
+
+void store(const SolverWorkspace& ws, ContactProblem& p) {
+  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+    Contact& c = p.contacts[k];
+    const std::uint32_t at = ws.position[k];
+    c.rn = ws.sweep[at].rn;
+    c.rt = ws.sweep[at].rt;
+    c.status = ws.status[at];
+  }
+}
+
+// Adds the warm-start impulses to the free velocities: v = v_free + M⁻¹ H R.
 void apply_warm_start(ContactProblem& p) {
-  for (const Contact& c : p.contacts) apply_impulse(c, c.rn, c.rt, p.bodies[c.a], p.bodies[c.b]);
+  for (const Contact& c : p.contacts) {
+    const double px = c.rn * c.nx - c.rt * c.ny, py = c.rn * c.ny + c.rt * c.nx;
+    push_b(c, px, py, c.rt, p.bodies[c.b]);
+    push_a(c, px, py, c.rt, p.bodies[c.a]);
+  }
+}
+
+// The sweep leaves wall bodies untouched, which is exact only if they are immovable: zero
+// velocity and 1/m = 0, all +0 (contact_problem.hpp). Returns the number of disks.
+std::int32_t require_immovable_walls(const ContactProblem& p) {
+  if (p.bodies.size() < static_cast<std::size_t>(kWallCount))
+    throw std::invalid_argument("solve_contacts: the bodies must end with the walls");
+  const std::size_t n_disks = p.bodies.size() - kWallCount;
+  for (std::size_t k = n_disks; k < p.bodies.size(); ++k) {
+    const BodyVelocity& v = p.bodies[k];
+    for (double x : {v.vx, v.vy, v.w, v.inv_m})
+      if (x != 0.0 || std::signbit(x))
+        throw std::invalid_argument("solve_contacts: wall bodies must be immovable (all +0)");
+  }
+  return static_cast<std::int32_t>(n_disks);
 }
 
 void count_statuses(const ContactProblem& p, SolveStats& stats) {
@@ -89,15 +222,67 @@ void count_statuses(const ContactProblem& p, SolveStats& stats) {
   }
 }
 
+// Sums of the norms (see convergence_norms), accumulated contact by contact in problem order.
+// With R⁻ the current impulse, R⁺ the local solution and the diagonal W block:
+class NormSums {
+ public:
+  void add(double rn, double rt, const LocalSolution& s, double w_nn, double w_tt) {
+    const double mrn = 0.5 * (rn + s.rn), mrt = 0.5 * (rt + s.rt);
+    if (mrn == 0.0 && mrt == 0.0) return;
+    ++n_;
+    const double dun = w_nn * (s.rn - rn), dut = w_tt * (s.rt - rt);
+    const double du2 = dun * dun + dut * dut, r2 = mrn * mrn + mrt * mrt;
+    const double wrn0 = w_nn * rn, wrt0 = w_tt * rt, wrn1 = w_nn * s.rn, wrt1 = w_tt * s.rt;
+    wr2_ += 0.5 * (wrn0 * wrn0 + wrt0 * wrt0 + wrn1 * wrn1 + wrt1 * wrt1);
+    wrr_ += 0.5 * (rn * wrn0 + rt * wrt0 + s.rn * wrn1 + s.rt * wrt1);
+    du2_ += du2;
+    du2r2_ += du2 * r2;
+    rdu_ += mrn * dun + mrt * dut;
+    max_du_ = std::max(max_du_, std::sqrt(du2));
+    max_dur_ = std::max(max_dur_, std::sqrt(du2 * r2));
+  }
+
+  ConvergenceNorms norms(double tol) const {
+    ConvergenceNorms norms;
+    norms.active = n_;
+    if (n_ == 0) return norms;
+    const double quad_wr = std::sqrt(wr2_ / n_), mean_wrr = wrr_ / n_;
+    norms.quad_dv = std::sqrt(du2_ / n_) / (quad_wr * tol);
+    norms.quad_dvr = std::sqrt(du2r2_ / n_) / (mean_wrr * tol);
+    norms.mean_dvor = rdu_ / (wrr_ * tol);
+    norms.maxm_dv = max_du_ / (quad_wr * tol);
+    norms.maxm_dvr = max_dur_ / (mean_wrr * tol);
+    return norms;
+  }
+
+ private:
+  double wr2_ = 0, wrr_ = 0, du2_ = 0, du2r2_ = 0, rdu_ = 0, max_du_ = 0, max_dur_ = 0;
+  int n_ = 0;
+};
+
+// The check pass on the sweep's copy, in problem order (the sums' rounding depends on it).
+ConvergenceNorms check(const ContactProblem& p, const SolverWorkspace& ws, double tol) {
+  NormSums sums;
+  for (std::size_t k = 0; k < ws.sweep.size(); ++k) {
+    const SweepContact& c = ws.sweep[ws.position[k]];
+    const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
+    sums.add(c.rn, c.rt, local_solution(c, u, c.gap_term), ws.w_nn[k], ws.w_tt[k]);
+  }
+  return sums.norms(tol);
+}
+
 }  // namespace
 
 bool is_converged(const ConvergenceNorms& n, ConvergenceNorm criterion) {
   if (n.active == 0) return true;
   const bool quad = std::abs(n.mean_dvor) < 1.0 && n.quad_dv < 1.0 && n.quad_dvr < 1.0;
   switch (criterion) {
-    case ConvergenceNorm::quad: return quad;
-    case ConvergenceNorm::maxm: return n.maxm_dv < 1.0 && n.maxm_dvr < 1.0;
-    case ConvergenceNorm::qm16: return quad && n.maxm_dv < 16.666 && n.maxm_dvr < 16.666;
+    case ConvergenceNorm::quad:
+      return quad;
+    case ConvergenceNorm::maxm:
+      return n.maxm_dv < 1.0 && n.maxm_dvr < 1.0;
+    case ConvergenceNorm::qm16:
+      return quad && n.maxm_dv < 16.666 && n.maxm_dvr < 16.666;
   }
   return false;
 }
@@ -110,58 +295,44 @@ bool is_converged(const ConvergenceNorms& n, ConvergenceNorm criterion) {
 // each divided by tol.
 ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
   const double inv_h = 1.0 / p.h;
-  double s_wr2 = 0, s_wrr = 0, s_du2 = 0, s_du2r2 = 0, s_rdu = 0, max_du = 0, max_dur = 0;
-  int n = 0;
+  NormSums sums;
   for (const Contact& c : p.contacts) {
-    const LocalSolution s =
-        local_solution(c, local_velocity(c, p.bodies[c.a], p.bodies[c.b]), inv_h);
-    const double mrn = 0.5 * (c.rn + s.rn), mrt = 0.5 * (c.rt + s.rt);
-    if (mrn == 0.0 && mrt == 0.0) continue;
-    ++n;
-    const double w_nn = c.w_nn(), w_tt = c.w_tt();
-    const double dun = w_nn * (s.rn - c.rn), dut = w_tt * (s.rt - c.rt);
-    const double du2 = dun * dun + dut * dut, r2 = mrn * mrn + mrt * mrt;
-    const double wrn0 = w_nn * c.rn, wrt0 = w_tt * c.rt, wrn1 = w_nn * s.rn, wrt1 = w_tt * s.rt;
-    s_wr2 += 0.5 * (wrn0 * wrn0 + wrt0 * wrt0 + wrn1 * wrn1 + wrt1 * wrt1);
-    s_wrr += 0.5 * (c.rn * wrn0 + c.rt * wrt0 + s.rn * wrn1 + s.rt * wrt1);
-    s_du2 += du2;
-    s_du2r2 += du2 * r2;
-    s_rdu += mrn * dun + mrt * dut;
-    max_du = std::max(max_du, std::sqrt(du2));
-    max_dur = std::max(max_dur, std::sqrt(du2 * r2));
+    const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
+    const LocalSolution s = local_solution(c, u, std::max(0.0, c.gap * inv_h));
+    sums.add(c.rn, c.rt, s, c.w_nn(), c.w_tt());
   }
-  ConvergenceNorms norms;
-  norms.active = n;
-  if (n == 0) return norms;
-  const double quad_wr = std::sqrt(s_wr2 / n), mean_wrr = s_wrr / n;
-  norms.quad_dv = std::sqrt(s_du2 / n) / (quad_wr * tol);
-  norms.quad_dvr = std::sqrt(s_du2r2 / n) / (mean_wrr * tol);
-  norms.mean_dvor = s_rdu / (s_wrr * tol);
-  norms.maxm_dv = max_du / (quad_wr * tol);
-  norms.maxm_dvr = max_dur / (mean_wrr * tol);
-  return norms;
+  return sums.norms(tol);
 }
 
 SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s) {
+  SolverWorkspace ws;
+  return solve_contacts(p, s, ws);
+}
+
+SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWorkspace& ws) {
   SolveStats stats;
+  const std::int32_t n_disks = require_immovable_walls(p);
   apply_warm_start(p);
   if (p.contacts.empty()) {
     stats.converged = true;
     return stats;
   }
-  const std::vector<std::uint32_t> order = sweep_order(p.contacts.size(), s);
+  visiting_order(p.contacts.size(), s, ws.order);
+  schedule(p, n_disks, ws);
+  load(p, ws);
   while (stats.sweeps < s.max_sweeps) {
     const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
-    for (int k = 0; k < batch; ++k) sweep(p, order, s.relaxation);
+    for (int k = 0; k < batch; ++k) sweep(ws, p.bodies.data(), n_disks, s.relaxation);
     stats.sweeps += batch;
     const auto t1 = Clock::now();
-    stats.norms = convergence_norms(p, s.tol);
+    stats.norms = check(p, ws, s.tol);
     ++stats.checks;
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
     if ((stats.converged = is_converged(stats.norms, s.norm))) break;
   }
+  store(ws, p);
   count_statuses(p, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "contact_problem.hpp"
 
@@ -30,13 +31,38 @@ struct ConvergenceNorms {
 };
 
 struct SolveStats {
-  int sweeps = 0;       // updating sweeps
-  int checks = 0;       // convergence check passes
+  int sweeps = 0;  // updating sweeps
+  int checks = 0;  // convergence check passes
   bool converged = false;
   ConvergenceNorms norms;
   int open = 0, stick = 0, slide = 0;
   double sweep_seconds = 0;  // time in updating sweeps
   double check_seconds = 0;  // time in check passes
+};
+
+// Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
+// nothing. Nothing in it carries over from one solve to the next: a solve with a fresh workspace
+// gives the same bits as one with a used workspace. The members are the internals of nlgs.cpp;
+// callers only keep the object alive.
+struct SolverWorkspace {
+  // The data of one contact the sweep touches: a copy of its Contact with the gap term
+  // precomputed, stored in the order the sweep visits the contacts.
+  struct SweepContact {
+    std::int32_t a, b;      // bodies
+    double nx, ny;          // normal a → b
+    double ra, rb, ca, cb;  // lever arms [m], r/I [1/(kg m)]
+    double gap_term;        // max(0, g_m/h) [m/s]
+    double mu;              // Coulomb coefficient
+    double inv_w_nn, inv_w_tt;
+    double rn, rt;  // impulses
+  };
+  std::vector<SweepContact> sweep;        // contacts in schedule order
+  std::vector<ContactStatus> status;      // their statuses, same order
+  std::vector<std::uint32_t> position;    // position in `sweep` of contact k of the problem
+  std::vector<double> w_nn, w_tt;         // W_nn, W_tt of contact k (check pass)
+  std::vector<std::uint32_t> order;       // visiting order of the contacts (shuffle)
+  std::vector<std::uint32_t> key, start;  // schedule keys, counting-sort buckets
+  std::vector<std::uint32_t> last;        // per body: level of the last contact touching it
 };
 
 class SolverNotConverged : public std::runtime_error {
@@ -54,5 +80,8 @@ ConvergenceNorms convergence_norms(const ContactProblem& problem, double tol);
 // Solves the problem in place: bodies get their final velocities, contacts their impulses and
 // statuses. Throws SolverNotConverged in strict mode when the sweep cap is reached.
 SolveStats solve_contacts(ContactProblem& problem, const SolverSettings& settings);
+// The same, with the caller's scratch memory (bit-identical results).
+SolveStats solve_contacts(ContactProblem& problem, const SolverSettings& settings,
+                          SolverWorkspace& workspace);
 
 }  // namespace unjam

@@ -35,7 +35,7 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
 // anything changes the floating-point operations of a step (their order included). A change
 // that does so on purpose (e.g. a reordered sweep) must update it in the same commit and say
 // why; an unexpected change means results are no longer reproducible across builds.
-constexpr std::uint64_t kGoldenHash = 0x7842dd339d27bd86;
+constexpr std::uint64_t kGoldenHash = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
   const std::uint64_t h = run(initial(), settings(false, 0), kSteps);

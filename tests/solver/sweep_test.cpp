@@ -1,0 +1,161 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "local_law.hpp"
+#include "moreau_jean.hpp"
+#include "nlgs.hpp"
+#include "rng.hpp"
+#include "scenes.hpp"
+
+namespace unjam {
+namespace {
+
+// The textbook NLGS sweep, written here from SPEC §2.2–2.4 without any of the solver's
+// machinery (schedule, packing, wall shortcuts): visit the contacts one by one in the visiting
+// order, compute the local velocity from the two bodies, the trial impulses
+// R* = R − W⁻¹(u + max(0, g/h)), project them (local_law.hpp), relax, and add the impulse
+// change to both bodies. The operations are written in the same order as contact.hpp states
+// them, so that the solver, whatever order it evaluates independent contacts in, must agree
+// with it bit for bit.
+void reference_sweep(ContactProblem& p, const std::vector<std::uint32_t>& order, double omega) {
+  const double inv_h = 1.0 / p.h;
+  for (std::uint32_t k : order) {
+    Contact& c = p.contacts[k];
+    BodyVelocity& A = p.bodies[c.a];
+    BodyVelocity& B = p.bodies[c.b];
+    const double dvx = B.vx - A.vx, dvy = B.vy - A.vy;
+    const double un = dvx * c.nx + dvy * c.ny;
+    const double ut = dvy * c.nx - dvx * c.ny - c.ra * A.w - c.rb * B.w;
+    const double rn_trial = c.rn - (un + std::max(0.0, c.gap * inv_h)) * c.inv_w_nn;
+    const double rt_trial = c.rt - ut * c.inv_w_tt;
+    const LocalSolution s = project_coulomb(rn_trial, rt_trial, c.mu);
+    const double rn = omega * s.rn + (1.0 - omega) * c.rn;
+    const double rt = omega * s.rt + (1.0 - omega) * c.rt;
+    const double drn = rn - c.rn, drt = rt - c.rt;
+    const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
+    B.vx += B.inv_m * px;
+    B.vy += B.inv_m * py;
+    B.w -= c.cb * drt;
+    A.vx -= A.inv_m * px;
+    A.vy -= A.inv_m * py;
+    A.w -= c.ca * drt;
+    c.rn = rn;
+    c.rt = rt;
+    c.status = s.status;
+  }
+}
+
+void reference_warm_start(ContactProblem& p) {
+  for (const Contact& c : p.contacts) {
+    const double px = c.rn * c.nx - c.rt * c.ny, py = c.rn * c.ny + c.rt * c.nx;
+    BodyVelocity& A = p.bodies[c.a];
+    BodyVelocity& B = p.bodies[c.b];
+    B.vx += B.inv_m * px;
+    B.vy += B.inv_m * py;
+    B.w -= c.cb * c.rt;
+    A.vx -= A.inv_m * px;
+    A.vy -= A.inv_m * py;
+    A.w -= c.ca * c.rt;
+  }
+}
+
+// Fisher–Yates with the solver's generator, as SPEC §2.4's seeded shuffle.
+std::vector<std::uint32_t> visiting_order(std::size_t n, bool shuffle, std::uint64_t seed) {
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  if (!shuffle) return order;
+  Rng rng(seed);
+  for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  return order;
+}
+
+// Problems captured from 100 falling disks at several stages: free fall (few contacts),
+// impacts, settling; with open, stick and slide contacts and wall contacts.
+std::vector<ContactProblem> captured_problems() {
+  std::vector<ContactProblem> problems;
+  World w = test::lattice_pile(100, 10, 3);
+  const StepSettings s = test::paper_settings(0.5 * test::kDMin, 0.5);
+  MoreauJean mj;
+  for (int k = 0; k < 600; ++k) {
+    if (k % 100 == 99) mj.capture_next_problem();
+    mj.step(w, s);
+    if (k % 100 == 99) problems.push_back(*mj.captured_problem());
+  }
+  return problems;
+}
+
+void expect_bitwise_equal(const ContactProblem& a, const ContactProblem& b) {
+  for (std::size_t k = 0; k < a.bodies.size(); ++k) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.bodies[k].vx),
+              std::bit_cast<std::uint64_t>(b.bodies[k].vx))
+        << "body " << k;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.bodies[k].vy),
+              std::bit_cast<std::uint64_t>(b.bodies[k].vy))
+        << "body " << k;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.bodies[k].w),
+              std::bit_cast<std::uint64_t>(b.bodies[k].w))
+        << "body " << k;
+  }
+  for (std::size_t k = 0; k < a.contacts.size(); ++k) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.contacts[k].rn),
+              std::bit_cast<std::uint64_t>(b.contacts[k].rn))
+        << "contact " << k;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(a.contacts[k].rt),
+              std::bit_cast<std::uint64_t>(b.contacts[k].rt))
+        << "contact " << k;
+    ASSERT_EQ(a.contacts[k].status, b.contacts[k].status) << "contact " << k;
+  }
+}
+
+struct SweepCase {
+  bool shuffle;
+  double omega;
+  int sweeps;
+};
+
+class SweepMatchesReference : public testing::TestWithParam<SweepCase> {};
+
+// A fixed number of sweeps (the convergence check only reads), from each captured problem.
+TEST_P(SweepMatchesReference, BitForBit) {
+  const SweepCase sc = GetParam();
+  SolverWorkspace reused;
+  for (const ContactProblem& captured : captured_problems()) {
+    SolverSettings s;
+    s.shuffle = sc.shuffle;
+    s.shuffle_seed = 99;
+    s.relaxation = sc.omega;
+    s.max_sweeps = sc.sweeps;
+    s.check_every = sc.sweeps;
+    s.tol = 1e-300;  // never converged before the cap
+    ContactProblem solved = captured, fresh = captured, expected = captured;
+    solve_contacts(solved, s, reused);
+    solve_contacts(fresh, s);
+    reference_warm_start(expected);
+    const std::vector<std::uint32_t> order =
+        visiting_order(expected.contacts.size(), sc.shuffle, 99);
+    for (int k = 0; k < sc.sweeps; ++k) reference_sweep(expected, order, sc.omega);
+    SCOPED_TRACE(testing::Message() << captured.contacts.size() << " contacts");
+    expect_bitwise_equal(solved, expected);
+    expect_bitwise_equal(fresh, expected);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, SweepMatchesReference,
+                         testing::Values(SweepCase{false, 1.0, 7}, SweepCase{true, 1.0, 7},
+                                         SweepCase{false, 0.7, 5}, SweepCase{true, 1.3, 3}));
+
+// The solver relies on wall bodies being immovable; a problem that breaks this is refused
+// rather than solved wrongly.
+TEST(Sweep, RefusesMovingWalls) {
+  ContactProblem p = captured_problems().back();
+  p.bodies.back().vx = 1e-3;
+  EXPECT_THROW(solve_contacts(p, SolverSettings{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace unjam
