@@ -7,112 +7,16 @@
 #include <stdexcept>
 
 #include "box.hpp"
-#include "local_law.hpp"
+#include "local_update.hpp"
 #include "rng.hpp"
 
 namespace unjam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using SweepContact = SolverWorkspace::SweepContact;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-struct LocalVelocity {
-  double un, ut;
-};
-
-// u_n = (v_b − v_a)·n,  u_t = (v_b − v_a)·t − r_a ω_a − r_b ω_b  (SPEC §2.2). C is Contact or
-// SweepContact: both carry the frame and lever arms under the same names.
-template <class C>
-inline LocalVelocity local_velocity(const C& c, const BodyVelocity& A, const BodyVelocity& B) {
-  const double dvx = B.vx - A.vx, dvy = B.vy - A.vy;
-  return {dvx * c.nx + dvy * c.ny, dvy * c.nx - dvx * c.ny - c.ra * A.w - c.rb * B.w};
-}
-
-// The same for a wall contact, whose body a is immovable (all zero) and has no lever arm: the
-// terms of a are exact zeros (B.vx − (+0) = B.vx, and r_a ω_a = +0), so dropping them gives the
-// same bits as local_velocity.
-inline LocalVelocity wall_local_velocity(const SweepContact& c, const BodyVelocity& B) {
-  return {B.vx * c.nx + B.vy * c.ny, B.vy * c.nx - B.vx * c.ny - c.rb * B.w};
-}
-
-// Trial impulses R* = R − W⁻¹ (u + gap term): the impulses that zero the local velocity.
-template <class C>
-inline LocalSolution local_solution(const C& c, LocalVelocity u, double gap_term) {
-  const double rn_trial = c.rn - (u.un + gap_term) * c.inv_w_nn;
-  const double rt_trial = c.rt - u.ut * c.inv_w_tt;
-  return project_coulomb(rn_trial, rt_trial, c.mu);
-}
-
-// The relaxed new impulses R ← ω R_local + (1 − ω) R.
-struct Impulse {
-  double rn, rt;
-};
-inline Impulse relaxed(const SweepContact& c, const LocalSolution& s, double omega) {
-  return {omega * s.rn + (1.0 - omega) * c.rn, omega * s.rt + (1.0 - omega) * c.rt};
-}
-
-// Adds the impulse change (drn, drt) of contact c to the velocity of its body b (the impulse acts
-// on b as R_n n + R_t t, with torque −r_b R_t).
-template <class C>
-inline void push_b(const C& c, double px, double py, double drt, BodyVelocity& B) {
-  B.vx += B.inv_m * px;
-  B.vy += B.inv_m * py;
-  B.w -= c.cb * drt;
-}
-
-// ... and the opposite to body a (torque −r_a R_t as well).
-template <class C>
-inline void push_a(const C& c, double px, double py, double drt, BodyVelocity& A) {
-  A.vx -= A.inv_m * px;
-  A.vy -= A.inv_m * py;
-  A.w -= c.ca * drt;
-}
-
-inline void update_pair(SweepContact& c, ContactStatus& status, BodyVelocity* bodies,
-                        double omega) {
-  BodyVelocity& A = bodies[c.a];
-  BodyVelocity& B = bodies[c.b];
-  const LocalSolution s = local_solution(c, local_velocity(c, A, B), c.gap_term);
-  const Impulse r = relaxed(c, s, omega);
-  const double drn = r.rn - c.rn, drt = r.rt - c.rt;
-  const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
-  push_b(c, px, py, drt, B);
-  push_a(c, px, py, drt, A);
-  c.rn = r.rn;
-  c.rt = r.rt;
-  status = s.status;
-}
-
-// A wall contact leaves the wall's velocity at zero (it would add 0 · p), so it is not written:
-// wall contacts then share no data, and the sweep does not wait on the wall body.
-inline void update_wall(SweepContact& c, ContactStatus& status, BodyVelocity* bodies,
-                        double omega) {
-  BodyVelocity& B = bodies[c.b];
-  const LocalSolution s = local_solution(c, wall_local_velocity(c, B), c.gap_term);
-  const Impulse r = relaxed(c, s, omega);
-  const double drn = r.rn - c.rn, drt = r.rt - c.rt;
-  const double px = drn * c.nx - drt * c.ny, py = drn * c.ny + drt * c.nx;
-  push_b(c, px, py, drt, B);
-  c.rn = r.rn;
-  c.rt = r.rt;
-  status = s.status;
-}
-
-void sweep(SolverWorkspace& ws, BodyVelocity* bodies, std::int32_t n_disks, double omega) {
-  SweepContact* c = ws.sweep.data();
-  ContactStatus* status = ws.status.data();
-  const std::size_t n = ws.sweep.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (c[k].a < n_disks) {
-      update_pair(c[k], status[k], bodies, omega);
-    } else {
-      update_wall(c[k], status[k], bodies, omega);
-    }
-  }
 }
 
 // The visiting order of SPEC §2.4: the contacts' own order, or a seeded Fisher–Yates shuffle.
@@ -130,13 +34,13 @@ void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uin
 // contact the level 1 + max(level of the last earlier contact on body a, on body b) (walls,
 // never written, do not count): contacts sharing a body get increasing levels, contacts of one
 // level share no body. Visiting by (level, visiting position) is then the same Gauss–Seidel
-// sweep, bit for bit, but consecutive updates are independent, so the processor overlaps them
-// instead of waiting for each velocity update to reach the next contact. Within a level the
-// disk–disk contacts come first, then the wall contacts, so that the branch between the two
-// kinds of update is taken in long runs.
+// sweep, bit for bit, and consecutive contacts of a level are independent: they are solved two
+// at a time in the lanes of a vector (contact_packet.hpp), and the processor overlaps the
+// packets instead of waiting for each velocity update to reach the next contact. Within a level
+// the disk–disk contacts come first, then the wall contacts, each kind in its own packets.
 //   Rejected: colouring the contacts into independent sets (changes the Gauss–Seidel order, so
 // the results and the convergence), and a plain visiting-order sweep (each update waits
-// ~40 cycles for the one before on a shared body).
+// ~40 cycles for the one before on a shared body, and cannot be vectorised).
 void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
   ws.last.assign(p.bodies.size(), 0);
@@ -155,48 +59,55 @@ void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws
   ws.start.assign(max_key + 2, 0);
   for (std::uint32_t key : ws.key) ++ws.start[key + 1];
   for (std::size_t k = 1; k < ws.start.size(); ++k) ws.start[k] += ws.start[k - 1];
-  ws.position.resize(n);
-  for (std::size_t pos = 0; pos < n; ++pos) ws.position[ws.order[pos]] = ws.start[ws.key[pos]]++;
+  ws.sorted.resize(n);
+  for (std::size_t pos = 0; pos < n; ++pos) ws.sorted[ws.start[ws.key[pos]]++] = pos;
 }
 
-// Copies the contacts into the sweep's layout, in schedule order, with max(0, g_m/h) and the W
-// blocks of the check pass computed once for the solve.
-void load(const ContactProblem& p, SolverWorkspace& ws) {
+// Copies the contacts into packets in schedule order, two of the same key per packet, with
+// max(0, g_m/h) and the W blocks of the check pass computed once for the solve.
+void pack(const ContactProblem& p, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
   const double inv_h = 1.0 / p.h;
-  ws.sweep.resize(n);
-  ws.status.resize(n);
+  ws.packets.clear();
+  ws.position.resize(n);
+  int lanes = 2;
+  std::uint32_t key = 0;
+  for (std::uint32_t pos : ws.sorted) {
+    if (lanes == 2 || ws.key[pos] != key) {
+      if (lanes == 1) duplicate_lane(ws.packets.back());
+      ws.packets.emplace_back();
+      lanes = 0;
+      key = ws.key[pos];
+    }
+    const std::uint32_t k = ws.order[pos];
+    const Contact& c = p.contacts[k];
+    set_lane(ws.packets.back(), lanes, c, std::max(0.0, c.gap * inv_h), key % 2 == 1);
+    ws.position[k] = 2 * static_cast<std::uint32_t>(ws.packets.size() - 1) + lanes;
+    ++lanes;
+  }
+  if (lanes == 1) duplicate_lane(ws.packets.back());
   ws.w_nn.resize(n);
   ws.w_tt.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Contact& c = p.contacts[k];
-    const std::uint32_t at = ws.position[k];
-    ws.sweep[at] = {
-        c.a,  c.b,        c.nx,       c.ny, c.ra, c.rb, c.ca, c.cb, std::max(0.0, c.gap * inv_h),
-        c.mu, c.inv_w_nn, c.inv_w_tt, c.rn, c.rt};
-    ws.status[at] = c.status;
-    ws.w_nn[k] = c.w_nn();
-    ws.w_tt[k] = c.w_tt();
+    ws.w_nn[k] = p.contacts[k].w_nn();
+    ws.w_tt[k] = p.contacts[k].w_tt();
   }
 }
 
-void store(const SolverWorkspace& ws, ContactProblem& p) {
+void unpack(const SolverWorkspace& ws, ContactProblem& p) {
   for (std::size_t k = 0; k < p.contacts.size(); ++k) {
     Contact& c = p.contacts[k];
-    const std::uint32_t at = ws.position[k];
-    c.rn = ws.sweep[at].rn;
-    c.rt = ws.sweep[at].rt;
-    c.status = ws.status[at];
+    const ContactPacket& packet = ws.packets[ws.position[k] / 2];
+    const int l = static_cast<int>(ws.position[k] % 2);
+    c.rn = packet.rn[l];
+    c.rt = packet.rt[l];
+    c.status = packet.status[l];
   }
 }
 
 // Adds the warm-start impulses to the free velocities: v = v_free + M⁻¹ H R.
 void apply_warm_start(ContactProblem& p) {
-  for (const Contact& c : p.contacts) {
-    const double px = c.rn * c.nx - c.rt * c.ny, py = c.rn * c.ny + c.rt * c.nx;
-    push_b(c, px, py, c.rt, p.bodies[c.b]);
-    push_a(c, px, py, c.rt, p.bodies[c.a]);
-  }
+  for (const Contact& c : p.contacts) apply_impulse(c, c.rn, c.rt, p.bodies[c.a], p.bodies[c.b]);
 }
 
 // The sweep leaves wall bodies untouched, which is exact only if they are immovable: zero
@@ -260,11 +171,11 @@ class NormSums {
   int n_ = 0;
 };
 
-// The check pass on the sweep's copy, in problem order (the sums' rounding depends on it).
+// The check pass on the packets, in problem order (the sums' rounding depends on it).
 ConvergenceNorms check(const ContactProblem& p, const SolverWorkspace& ws, double tol) {
   NormSums sums;
-  for (std::size_t k = 0; k < ws.sweep.size(); ++k) {
-    const SweepContact& c = ws.sweep[ws.position[k]];
+  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+    const LaneContact c = lane(ws.packets[ws.position[k] / 2], ws.position[k] % 2);
     const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
     sums.add(c.rn, c.rt, local_solution(c, u, c.gap_term), ws.w_nn[k], ws.w_tt[k]);
   }
@@ -319,11 +230,12 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   }
   visiting_order(p.contacts.size(), s, ws.order);
   schedule(p, n_disks, ws);
-  load(p, ws);
+  pack(p, ws);
   while (stats.sweeps < s.max_sweeps) {
     const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
-    for (int k = 0; k < batch; ++k) sweep(ws, p.bodies.data(), n_disks, s.relaxation);
+    for (int k = 0; k < batch; ++k)
+      sweep_packets(ws.packets.data(), ws.packets.size(), p.bodies.data(), s.relaxation);
     stats.sweeps += batch;
     const auto t1 = Clock::now();
     stats.norms = check(p, ws, s.tol);
@@ -332,7 +244,7 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     stats.check_seconds += seconds_since(t1);
     if ((stats.converged = is_converged(stats.norms, s.norm))) break;
   }
-  store(ws, p);
+  unpack(ws, p);
   count_statuses(p, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +

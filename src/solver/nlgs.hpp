@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_packet.hpp"
 #include "contact_problem.hpp"
 
 namespace unjam {
@@ -45,24 +46,15 @@ struct SolveStats {
 // gives the same bits as one with a used workspace. The members are the internals of nlgs.cpp;
 // callers only keep the object alive.
 struct SolverWorkspace {
-  // The data of one contact the sweep touches: a copy of its Contact with the gap term
-  // precomputed, stored in the order the sweep visits the contacts.
-  struct SweepContact {
-    std::int32_t a, b;      // bodies
-    double nx, ny;          // normal a → b
-    double ra, rb, ca, cb;  // lever arms [m], r/I [1/(kg m)]
-    double gap_term;        // max(0, g_m/h) [m/s]
-    double mu;              // Coulomb coefficient
-    double inv_w_nn, inv_w_tt;
-    double rn, rt;  // impulses
-  };
-  std::vector<SweepContact> sweep;        // contacts in schedule order
-  std::vector<ContactStatus> status;      // their statuses, same order
-  std::vector<std::uint32_t> position;    // position in `sweep` of contact k of the problem
-  std::vector<double> w_nn, w_tt;         // W_nn, W_tt of contact k (check pass)
-  std::vector<std::uint32_t> order;       // visiting order of the contacts (shuffle)
-  std::vector<std::uint32_t> key, start;  // schedule keys, counting-sort buckets
-  std::vector<std::uint32_t> last;        // per body: level of the last contact touching it
+  std::vector<ContactPacket> packets;   // the contacts in schedule order, two by two
+  std::vector<std::uint32_t> position;  // contact k of the problem is lane position[k] % 2 of
+                                        // packet position[k] / 2
+  std::vector<double> w_nn, w_tt;       // W_nn, W_tt of contact k (check pass)
+  std::vector<std::uint32_t> order;     // visiting order of the contacts (shuffle)
+  std::vector<std::uint32_t> key;       // schedule key of the contact visited at each position
+  std::vector<std::uint32_t> start;     // counting-sort buckets of the keys
+  std::vector<std::uint32_t> sorted;    // visiting positions in schedule order
+  std::vector<std::uint32_t> last;      // per body: level of the last contact touching it
 };
 
 class SolverNotConverged : public std::runtime_error {
