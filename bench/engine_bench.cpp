@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   using namespace unjam;
   using namespace unjam::bench;
   CLI::App app{"engine_bench: time the engine on a deposited pile"};
-  int disks = 4000, steps = 1000, problems = 3, repeats = 3;
+  int disks = 4000, steps = 1000, problems = 3, repeats = 3, runs = 3;
   std::uint64_t seed = 1;
   std::string machine = host_name(), cache,
               results_dir = std::string(UNJAM_SOURCE_DIR) + "/bench/results", note;
@@ -175,6 +175,7 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "tilting steps timed (0.001 deg/step)");
   app.add_option("--problems", problems, "captured problems timed");
   app.add_option("--repeats", repeats, "solves of each captured problem");
+  app.add_option("--runs", runs, "tilt runs, the fastest is reported");
   app.add_option("--machine", machine, "name of the results file bench/results/<machine>.csv");
   app.add_option("--cache", cache, "pile cache file (default: next to the executable)");
   app.add_option("--results-dir", results_dir, "directory of the results CSV files");
@@ -192,7 +193,20 @@ int main(int argc, char** argv) {
   std::vector<int> capture_at;
   for (int k = 1; k <= problems; ++k) capture_at.push_back(k * steps / (problems + 1));
   std::vector<ContactProblem> captured;
-  const TiltTotals t = tilt(w, steps, 0.001, s, capture_at, captured);
+  // The machine is shared: the same tilt is run `runs` times from the same pile and the run with
+  // the least CPU time per step is reported (the others were slowed by their neighbours).
+  const World pile = w;
+  TiltTotals t;
+  for (int r = 0; r < runs; ++r) {
+    World tilted = pile;
+    std::vector<ContactProblem> run_problems;
+    const TiltTotals tr = tilt(tilted, steps, 0.001, s, capture_at, run_problems);
+    if (r == 0 || tr.cpu < t.cpu) t = tr;
+    if (r == 0) {
+      w = tilted;
+      captured = run_problems;
+    }
+  }
   ProblemTiming prob;
   for (const ContactProblem& p : captured) {
     const ProblemTiming pt = time_problem(p, s.solver, repeats);
@@ -212,8 +226,8 @@ int main(int argc, char** argv) {
   auto share = [&](double sec) { return sec / t.wall; };
   auto percent = [&](double sec) { return 100.0 * sec / t.wall; };
   const double d_mean = w.disks.mean_diameter();
-  fmt::print("tilt 0 -> {:.3f} deg, {} disks, {} steps, {:.0f} contacts/step\n", w.tilt_deg,
-             w.disks.size(), t.steps, t.contacts / t.steps);
+  fmt::print("tilt 0 -> {:.3f} deg, {} disks, {} steps, {:.0f} contacts/step, best of {} runs\n",
+             w.tilt_deg, w.disks.size(), t.steps, t.contacts / t.steps, runs);
   fmt::print("  load average {:.2f}, this process had {:.0f}% of a core\n", load, 100 * cpu_share);
   fmt::print(
       "  {:.3f} ms/step (CPU {:.3f}), {:.1f} sweeps/step, {:.2f} ns per contact update "
