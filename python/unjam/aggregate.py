@@ -277,3 +277,22 @@ def write_aggregates(directory, curves, angles):
         write_curve_csv(curve, os.path.join(out, f"{protocol}.csv"))
     write_hdf5(curves, angles, os.path.join(out, "ensemble.h5"))
     return out
+
+
+def main(argv=None):
+    """`python3 -m unjam.aggregate DIR`: the aggregates of an ensemble into DIR/aggregate/."""
+    import argparse
+
+    from . import io
+
+    parser = argparse.ArgumentParser(prog="python3 -m unjam.aggregate", description=main.__doc__)
+    parser.add_argument("ensemble_dir", help="directory holding ensemble.json and the runs")
+    args = parser.parse_args(argv)
+    curves, angles = aggregate_ensemble(io.load_ensemble(args.ensemble_dir))
+    write_aggregates(args.ensemble_dir, curves, angles)
+    print(os.path.join(args.ensemble_dir, "aggregate"))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

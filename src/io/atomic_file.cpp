@@ -1,5 +1,7 @@
 #include "atomic_file.hpp"
 
+#include <regex>
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -115,6 +117,16 @@ std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
   }
   ::close(fd);
   return out;
+}
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+  static const std::regex temporary(R"(^\..+\.tmp\.[0-9]+\.[0-9]+$)");
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), temporary))
+      stale.push_back(entry.path());
+  for (const auto& p : stale) std::filesystem::remove(p);
+  return stale.size();
 }
 
 }  // namespace unjam

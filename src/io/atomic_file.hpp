@@ -32,6 +32,10 @@ void write_file_atomically_with(
     const std::filesystem::path& path,
     const std::function<void(const std::filesystem::path& temp)>& write);
 
+// Removes the temporaries ".<name>.tmp.<pid>.<k>" that writers killed mid-write (kill -9) left
+// under `dir`, recursively. Returns how many were removed. Call it before resuming work there.
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
 // The whole content of `path`; throws IoError if it cannot be read.
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path);
 

@@ -110,10 +110,11 @@ ProtocolSettings standard_protocol(const std::string& name, const ProtocolSettin
     p.theta_rev = name == "cycle10" ? 10.0 : 18.0;
     p.cycles = 2;
   } else if (name == "large_cycle") {
-    p.preset = "cycle";
-    p.theta_rev = 18.0;
-    p.cycles = 0;
-    p.final_avalanche = true;
+    const double rate = base.rate_deg_per_step;
+    p.preset = "custom";
+    p.segments = {{SegmentKind::rotate, 18.0, rate, 0},
+                  {SegmentKind::rotate, -18.0, rate, 0},
+                  {SegmentKind::avalanche, base.theta_max, rate, 0}};
   } else if (name.rfind("relax", 0) == 0) {
     p.preset = "relax";
     p.theta_stop = std::stod(name.substr(5));
@@ -176,7 +177,8 @@ std::vector<std::vector<EnsembleRun>> plan_ensemble(const EnsembleSpec& spec) {
     const std::string pile = fmt::format("pile{:03d}", k);
     EnsembleRun deposit{"deposit_" + pile, k, "deposit", std::filesystem::path("piles") / pile, base};
     deposit.config.name = deposit.name;
-    deposit.config.pile.seed = mix_seed(spec.master_seed, static_cast<std::uint64_t>(k));
+    // 63 bits: configuration integers are signed 64-bit.
+    deposit.config.pile.seed = mix_seed(spec.master_seed, static_cast<std::uint64_t>(k)) >> 1;
     deposit.config.pile_file.clear();
     deposit.config.protocol.preset = "deposit";
     std::vector<EnsembleRun> chain{deposit};

@@ -1,5 +1,5 @@
 // Ensembles (SPEC §6): K piles × a set of protocols, each an independent run in one ensemble
-// directory. Pile k is deposited from seed mix_seed(master_seed, k) (SplitMix64, rng.hpp), then
+// directory. Pile k is deposited from seed mix_seed(master_seed, k) >> 1 (SplitMix64, rng.hpp), then
 // every protocol starts from that pile's pile.h5. A run's result depends only on its own
 // configuration: never on how many run at once, on which MPI rank, or in what order.
 //

@@ -58,6 +58,7 @@ RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& optio
   if (!std::filesystem::exists(paths.config()))
     throw IoError("not a run directory (no config.toml): " + dir.string());
   if (summary_says_complete(paths)) return {RunStatus::already_complete};
+  remove_stale_temporaries(dir);
   RunLoop loop(load_config(paths.config()), paths, options, run_logger(paths, options.quiet));
   loop.start();
   return loop.run();
