@@ -36,13 +36,29 @@ void BroadPhase::bin(std::span<const double> x, std::span<const double> y) {
   for (std::size_t k = 0; k < n; ++k) cell_items_[scratch_[cell_of_[k]]++] = static_cast<int>(k);
 }
 
-const std::vector<CandidatePair>& BroadPhase::find_pairs(std::span<const double> x,
-                                                         std::span<const double> y,
-                                                         std::span<const double> r, double alert) {
-  pairs_.clear();
-  if (x.empty()) return pairs_;
-  cell_ = 2.0 * *std::max_element(r.begin(), r.end()) + alert;
+// The list is valid for this call if the disks are the same (count and radii), and every disk
+// moved by δ with 2δ ≤ 0.9 (M − alert) since the build.
+bool BroadPhase::list_valid(std::span<const double> x, std::span<const double> y,
+                            std::span<const double> r, double alert) const {
+  if (margin_ < alert || x.size() != built_x_.size() ||
+      !std::equal(r.begin(), r.end(), built_r_.begin(), built_r_.end()))
+    return false;
+  const double allowed = 0.45 * (margin_ - alert);
+  double moved2 = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double dx = x[k] - built_x_[k], dy = y[k] - built_y_[k];
+    moved2 = std::max(moved2, dx * dx + dy * dy);
+  }
+  return moved2 <= allowed * allowed;
+}
+
+void BroadPhase::rebuild(std::span<const double> x, std::span<const double> y,
+                         std::span<const double> r, double alert) {
+  const double r_max = *std::max_element(r.begin(), r.end());
+  margin_ = alert + skin_factor_ * r_max;
+  cell_ = 2.0 * r_max + margin_;
   bin(x, y);
+  list_.clear();
   std::vector<std::int32_t>& partners = scratch_;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(x.size()); ++i) {
     partners.clear();
@@ -52,13 +68,27 @@ const std::vector<CandidatePair>& BroadPhase::find_pairs(std::span<const double>
         const int c = gy * nx_ + gx;
         for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           const std::int32_t j = cell_items_[k];
-          if (j > i && within(x, y, r, alert, i, j)) partners.push_back(j);
+          if (j > i && within(x, y, r, margin_, i, j)) partners.push_back(j);
         }
       }
     }
     std::sort(partners.begin(), partners.end());
-    for (std::int32_t j : partners) pairs_.push_back({i, j});
+    for (std::int32_t j : partners) list_.push_back({i, j});
   }
+  built_x_.assign(x.begin(), x.end());
+  built_y_.assign(y.begin(), y.end());
+  built_r_.assign(r.begin(), r.end());
+  ++rebuilds_;
+}
+
+const std::vector<CandidatePair>& BroadPhase::find_pairs(std::span<const double> x,
+                                                         std::span<const double> y,
+                                                         std::span<const double> r, double alert) {
+  pairs_.clear();
+  if (x.empty()) return pairs_;
+  if (!list_valid(x, y, r, alert)) rebuild(x, y, r, alert);
+  for (const CandidatePair& p : list_)
+    if (within(x, y, r, alert, p.i, p.j)) pairs_.push_back(p);
   return pairs_;
 }
 

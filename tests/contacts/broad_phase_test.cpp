@@ -82,5 +82,33 @@ TEST(BroadPhase, MatchesBruteForceOnDegenerateLayouts) {
   EXPECT_EQ(bp.find_pairs(heap.x, heap.y, heap.r, 1e-4).size(), 30u * 29u / 2u);
 }
 
+// The neighbour list reused across calls: a cloud moved by random small steps (mostly within
+// the skin, sometimes beyond), with the alert changing, a disk resized and the count changed,
+// equals the brute force after every move; and it really is reused while the disks move little.
+TEST(BroadPhase, NeighbourListMatchesBruteForceAsDisksMove) {
+  BroadPhase bp;
+  Cloud c = random_cloud(600, 0.12, 0.03, 1e-3, 1.5e-3, 17);
+  Rng rng(18);
+  for (int step = 0; step < 200; ++step) {
+    // Steps of up to 2e-5 m, and every 25th a jump of up to 1e-3 m (beyond the skin 3e-4 m).
+    const double amplitude = step % 25 == 24 ? 1e-3 : 2e-5;
+    for (std::size_t k = 0; k < c.x.size(); ++k) {
+      c.x[k] += rng.uniform(-amplitude, amplitude);
+      c.y[k] += rng.uniform(-amplitude, amplitude);
+    }
+    const double alert = step % 10 == 9 ? 3e-4 : 1e-4;  // the swept alert varies
+    if (step == 150) c.r[7] *= 1.01;
+    SCOPED_TRACE(testing::Message() << "step " << step);
+    expect_same_pairs(bp, c, alert);
+    if (HasFailure()) return;
+  }
+  EXPECT_LT(bp.rebuilds(), 100);  // most calls reused the list
+  EXPECT_GT(bp.rebuilds(), 8);    // the jumps, the alert changes and the resize rebuilt it
+  c.x.pop_back();
+  c.y.pop_back();
+  c.r.pop_back();
+  expect_same_pairs(bp, c, 1e-4);
+}
+
 }  // namespace
 }  // namespace unjam
