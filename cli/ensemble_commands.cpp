@@ -42,7 +42,9 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
-std::filesystem::path self_program() { return std::filesystem::read_symlink("/proc/self/exe"); }
+std::filesystem::path self_program() {
+  return std::filesystem::read_symlink("/proc/self/exe");
+}
 
 int run_and_report(const EnsembleSpec& spec, const std::string& dir, int jobs, bool force,
                    const char* python_module) {
@@ -53,12 +55,13 @@ int run_and_report(const EnsembleSpec& spec, const std::string& dir, int jobs, b
   install_interrupt_handlers();
   const EnsembleOutcome out = run_ensemble(spec, dir, o);
   fmt::print("rank {}/{}: {} runs completed, {} already complete{}\n", mpi.rank(), mpi.size(),
-             out.completed, out.skipped, out.interrupted ? ", interrupted (resubmit to continue)" : "");
+             out.completed, out.skipped,
+             out.interrupted ? ", interrupted (resubmit to continue)" : "");
   if (out.interrupted) return kExitResumable;
   mpi.barrier();
   if (mpi.rank() != 0) return 0;
-  const std::string command = fmt::format("PYTHONPATH={} /usr/bin/python3 -m {} {}", UNJAM_PYTHON_DIR,
-                                          python_module, dir);
+  const std::string command =
+      fmt::format("PYTHONPATH={} /usr/bin/python3 -m {} {}", UNJAM_PYTHON_DIR, python_module, dir);
   fmt::print("{}\n", command);
   return std::system(command.c_str()) == 0 ? 0 : kExitFailure;
 }
@@ -75,13 +78,18 @@ void add_ensemble_commands(CLI::App& app) {
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("ensemble", "run K piles x protocols, then aggregate them");
     cmd->add_option("CONFIG", a->file, "ensemble file (base, piles, master_seed, protocols)")
-        ->required()->check(CLI::ExistingFile);
-    cmd->add_option("-o,--output", a->out, "ensemble directory (default: CONFIG's name without .toml)");
-    cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")->check(CLI::PositiveNumber);
-    cmd->add_flag("--force", a->force, "accept an ensemble directory made from another specification");
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", a->out,
+                    "ensemble directory (default: CONFIG's name without .toml)");
+    cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--force", a->force,
+                  "accept an ensemble directory made from another specification");
     cmd->callback([a] {
       const EnsembleSpec spec = load_ensemble_spec(a->file);
-      const std::string dir = a->out.empty() ? std::filesystem::path(a->file).stem().string() : a->out;
+      const std::string dir =
+          a->out.empty() ? std::filesystem::path(a->file).stem().string() : a->out;
       std::exit(run_and_report(spec, dir, a->jobs, a->force, "unjam.aggregate"));
     });
   }
@@ -96,9 +104,11 @@ void add_ensemble_commands(CLI::App& app) {
         "reproduce", "the paper's numerical experiment: piles, all protocols, Figs. 2-15, report");
     cmd->add_option("--preset", a->preset, "quick | paper (or any run preset)");
     cmd->add_option("--piles", a->piles, "number of piles (default: quick 8, paper 50)");
-    cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")->check(CLI::PositiveNumber);
+    cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("-o,--output", a->out, "ensemble directory (default: reproduce-PRESET)");
-    cmd->add_flag("--force", a->force, "accept an ensemble directory made from another specification");
+    cmd->add_flag("--force", a->force,
+                  "accept an ensemble directory made from another specification");
     cmd->callback([a] {
       EnsembleSpec spec;
       spec.base = a->preset;

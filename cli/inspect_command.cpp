@@ -52,7 +52,8 @@ void add_inspect_command(CLI::App& app) {
     fmt::print("run         {}\n", paths.dir.string());
     fmt::print("name        {}\nprotocol    {}\n", config.name, config.protocol.preset);
     fmt::print("pile        {}\n", config.pile_file.empty()
-                                       ? fmt::format("deposited: {} disks, seed {}", config.pile.disks, config.pile.seed)
+                                       ? fmt::format("deposited: {} disks, seed {}",
+                                                     config.pile.disks, config.pile.seed)
                                        : config.pile_file);
     fmt::print("checkpoint  {}\n", std::filesystem::exists(paths.checkpoints()) ? "yes" : "no");
     if (std::filesystem::exists(paths.series())) print_last_sample(paths.series());

@@ -7,7 +7,8 @@
 #include "run_config.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"unjam: contact dynamics (Moreau-Jean, NLGS, exact Coulomb) of tilted 2D granular piles"};
+  CLI::App app{
+      "unjam: contact dynamics (Moreau-Jean, NLGS, exact Coulomb) of tilted 2D granular piles"};
   app.require_subcommand(1);
   unjam::cli::add_config_command(app);
   unjam::cli::add_run_commands(app);

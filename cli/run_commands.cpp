@@ -22,7 +22,8 @@ namespace {
       fmt::print("complete: {} steps, hash {:016x}", outcome.steps, outcome.hash);
       if (!std::isnan(outcome.theta_a)) fmt::print(", θa {:.3f}°", outcome.theta_a);
       if (!std::isnan(outcome.theta_r)) fmt::print(", θr {:.3f}°", outcome.theta_r);
-      if (outcome.unconverged_steps) fmt::print(", {} unconverged steps", outcome.unconverged_steps);
+      if (outcome.unconverged_steps)
+        fmt::print(", {} unconverged steps", outcome.unconverged_steps);
       fmt::print("\n");
       std::exit(0);
   }
@@ -37,7 +38,9 @@ struct RunArgs {
 void add_run_like(CLI::App& app, const char* name, const char* help, bool deposit_only) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(name, help);
-  cmd->add_option("CONFIG", args->config, "run configuration (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("CONFIG", args->config, "run configuration (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->out, "run directory (default: runs/NAME)");
   cmd->add_flag("--force", args->force, "replace an existing run directory");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress or warnings on the terminal");
@@ -47,7 +50,8 @@ void add_run_like(CLI::App& app, const char* name, const char* help, bool deposi
       config.protocol.preset = "deposit";
       config.pile_file.clear();
     }
-    if (!config.pile_file.empty()) config.pile_file = std::filesystem::absolute(config.pile_file).string();
+    if (!config.pile_file.empty())
+      config.pile_file = std::filesystem::absolute(config.pile_file).string();
     const std::string dir = args->out.empty() ? "runs/" + config.name : args->out;
     const RunOptions options{args->force, args->quiet};
     create_run(config, dir, options);
@@ -73,7 +77,8 @@ void add_config_command(CLI::App& app) {
 
 void add_run_commands(CLI::App& app) {
   add_run_like(app, "deposit", "deposit a pile (SPEC §3): DIR/pile.h5 is its final state", true);
-  add_run_like(app, "run", "run a configuration: deposit or load the pile, then its protocol", false);
+  add_run_like(app, "run", "run a configuration: deposit or load the pile, then its protocol",
+               false);
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");

@@ -75,8 +75,9 @@ World place_disks(const DepositionSettings& s) {
   // the weight is carried, and neighbours sit near each other in memory.
   std::vector<std::size_t> order(world.disks.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return world.disks.y[a] < world.disks.y[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return world.disks.y[a] < world.disks.y[b];
+  });
   world.disks.permute(order);
   return world;
 }

@@ -4,7 +4,9 @@
 
 namespace unjam {
 namespace {
-Segment rotate(double target, double rate) { return {SegmentKind::rotate, target, rate, 0}; }
+Segment rotate(double target, double rate) {
+  return {SegmentKind::rotate, target, rate, 0};
+}
 }  // namespace
 
 std::vector<Segment> build_segments(const ProtocolSettings& s) {

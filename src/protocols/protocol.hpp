@@ -17,33 +17,33 @@ enum class SegmentKind {
 
 struct Segment {
   SegmentKind kind = SegmentKind::hold;
-  double target_deg = 0.0;          // rotate: target θ_g; avalanche: give-up angle [°]
-  double rate_deg_per_step = 0.0;   // rotate, avalanche: |dθ_g| per step [°], > 0
-  std::int64_t steps = 0;           // hold: duration; settle: cap [steps]
+  double target_deg = 0.0;         // rotate: target θ_g; avalanche: give-up angle [°]
+  double rate_deg_per_step = 0.0;  // rotate, avalanche: |dθ_g| per step [°], > 0
+  std::int64_t steps = 0;          // hold: duration; settle: cap [steps]
 };
 
 // Branch of a sample row: loading when |θ_g| increases, unloading when it decreases.
 enum class Branch : int { hold = 0, loading = 1, unloading = -1 };
 
 struct ProtocolSettings {
-  std::string preset = "cycle";     // tilt | cycle | relax | custom | deposit (settle only)
-  double rate_deg_per_step = 0.001; // tilt rate [°/step]
-  double theta_rev = 18.0;          // cycle: reversal angle θ_rev [°]
-  int cycles = 2;                   // cycle: number of cycles
-  bool final_avalanche = false;     // cycle: end with a rotation to the avalanche (Fig. 3b)
-  double theta_stop = 11.0;         // relax: angle where the rotation stops [°]
-  std::int64_t hold_steps = 20000;  // relax: steps held at θ_stop
-  double theta_max = 60.0;          // avalanche: give up the search beyond this θ_g [°]
-  std::vector<Segment> segments;    // custom: the segments themselves
+  std::string preset = "cycle";      // tilt | cycle | relax | custom | deposit (settle only)
+  double rate_deg_per_step = 0.001;  // tilt rate [°/step]
+  double theta_rev = 18.0;           // cycle: reversal angle θ_rev [°]
+  int cycles = 2;                    // cycle: number of cycles
+  bool final_avalanche = false;      // cycle: end with a rotation to the avalanche (Fig. 3b)
+  double theta_stop = 11.0;          // relax: angle where the rotation stops [°]
+  std::int64_t hold_steps = 20000;   // relax: steps held at θ_stop
+  double theta_max = 60.0;           // avalanche: give up the search beyond this θ_g [°]
+  std::vector<Segment> segments;     // custom: the segments themselves
 };
 
 // Thresholds of the avalanche and rest detectors (SPEC §4); energies per grain / (m̄ g d̄).
 struct DetectorSettings {
-  double avalanche_energy = 1e-2;     // onset: E_k above this and still rising
-  double avalanche_displacement = 1.0;// or mean surface-grain displacement above this [d̄]
-  double rest_energy = 1e-6;          // rest after an avalanche: E_k below this
-  double settle_energy = 1e-8;        // rest of a deposition: E_k below this ...
-  std::int64_t settle_steps = 1000;   // ... for this many consecutive steps
+  double avalanche_energy = 1e-2;       // onset: E_k above this and still rising
+  double avalanche_displacement = 1.0;  // or mean surface-grain displacement above this [d̄]
+  double rest_energy = 1e-6;            // rest after an avalanche: E_k below this
+  double settle_energy = 1e-8;          // rest of a deposition: E_k below this ...
+  std::int64_t settle_steps = 1000;     // ... for this many consecutive steps
 };
 
 // The segments of a preset: tilt = [avalanche]; cycle = 0 → θ_rev → −θ_rev → θ_rev … (n cycles,

@@ -44,12 +44,13 @@ SampleLabels ProtocolRunner::labels(const World& world) const {
   const int segment = std::min(state_.segment, static_cast<int>(segments_.size()) - 1);
   const SegmentKind kind = segments_.empty() ? SegmentKind::hold : segments_[segment].kind;
   Branch branch = Branch::hold;
-  const bool rotating = kind == SegmentKind::rotate ||
-                        (kind == SegmentKind::avalanche && !state_.avalanching);
+  const bool rotating =
+      kind == SegmentKind::rotate || (kind == SegmentKind::avalanche && !state_.avalanching);
   if (rotating && !state_.done && state_.segment_step > 0) {
     // Loading while |θ_g| grows; a step across 0 that keeps |θ_g| moves away from 0: loading.
     const double now = std::abs(world.tilt_deg), before = std::abs(state_.previous_tilt_deg);
-    const bool loading = now > before || (now == before && world.tilt_deg != state_.previous_tilt_deg);
+    const bool loading =
+        now > before || (now == before && world.tilt_deg != state_.previous_tilt_deg);
     branch = loading ? Branch::loading : Branch::unloading;
   }
   // The first loading is cycle 0; each later pair of reversals starts a new cycle.
@@ -91,8 +92,10 @@ void ProtocolRunner::end_segment() {
 
 bool ProtocolRunner::segment_over(const Segment& seg, const World& world) const {
   switch (seg.kind) {
-    case SegmentKind::rotate: return world.tilt_deg == seg.target_deg;
-    case SegmentKind::hold: return state_.segment_step >= seg.steps;
+    case SegmentKind::rotate:
+      return world.tilt_deg == seg.target_deg;
+    case SegmentKind::hold:
+      return state_.segment_step >= seg.steps;
     case SegmentKind::settle:
       return state_.at_rest || (seg.steps > 0 && state_.segment_step >= seg.steps);
     case SegmentKind::avalanche:
@@ -141,7 +144,8 @@ bool ProtocolRunner::surface_moved(const World& world) const {
   double sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t i = state_.surface_disks[k];
-    sum += std::hypot(world.disks.x[i] - state_.surface_x0[k], world.disks.y[i] - state_.surface_y0[k]);
+    sum += std::hypot(world.disks.x[i] - state_.surface_x0[k],
+                      world.disks.y[i] - state_.surface_y0[k]);
   }
   return sum / n > detector_.avalanche_displacement * world.disks.mean_diameter();
 }

@@ -14,19 +14,19 @@
 namespace unjam {
 
 struct ProtocolState {
-  int segment = 0;                  // index of the current segment
-  std::int64_t segment_step = -1;   // steps taken in it; −1 until it has begun
-  double segment_start_deg = 0.0;   // θ_g when it began
-  double previous_tilt_deg = 0.0;   // θ_g before the last step
-  int reversals = 0;                // changes of rotation direction so far
-  int last_direction = 0;           // sign of the last rotation, 0 before any
-  bool avalanching = false;         // onset seen in the current avalanche segment
-  bool at_rest = false;             // the current avalanche or settle segment has come to rest
-  std::int64_t calm_steps = 0;      // consecutive steps below the settle threshold
-  double ek_previous = 0.0;         // E_k per grain at the previous step
+  int segment = 0;                 // index of the current segment
+  std::int64_t segment_step = -1;  // steps taken in it; −1 until it has begun
+  double segment_start_deg = 0.0;  // θ_g when it began
+  double previous_tilt_deg = 0.0;  // θ_g before the last step
+  int reversals = 0;               // changes of rotation direction so far
+  int last_direction = 0;          // sign of the last rotation, 0 before any
+  bool avalanching = false;        // onset seen in the current avalanche segment
+  bool at_rest = false;            // the current avalanche or settle segment has come to rest
+  std::int64_t calm_steps = 0;     // consecutive steps below the settle threshold
+  double ek_previous = 0.0;        // E_k per grain at the previous step
   double theta_a = std::numeric_limits<double>::quiet_NaN();  // avalanche angle [°]
   double theta_r = std::numeric_limits<double>::quiet_NaN();  // repose angle [°]
-  std::int64_t onset_step = -1;     // world step of the avalanche onset
+  std::int64_t onset_step = -1;                               // world step of the avalanche onset
   std::vector<std::int32_t> surface_disks;  // surface grains at the start of the segment
   std::vector<double> surface_x0, surface_y0;
   bool done = false;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -10,7 +11,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-#include <toml++/toml.h>
 
 #include "atomic_file.hpp"
 #include "config_presets.hpp"
@@ -85,20 +85,25 @@ bool execute_member(const EnsembleRun& run, const std::filesystem::path& root,
   if (o.jobs > 1) {
     const int code = run_child(o.program, dir);
     status = code == 0 ? RunStatus::complete
-             : code == kExitResumable ? RunStatus::interrupted
-                                      : throw IoError(fmt::format("run {} failed (exit {})", dir.string(), code));
+             : code == kExitResumable
+                 ? RunStatus::interrupted
+                 : throw IoError(fmt::format("run {} failed (exit {})", dir.string(), code));
   } else {
     status = execute_run(dir, {false, o.quiet}).status;
   }
   std::lock_guard lock(mutex);
-  if (status == RunStatus::interrupted) outcome.interrupted = true;
-  else ++outcome.completed;
+  if (status == RunStatus::interrupted)
+    outcome.interrupted = true;
+  else
+    ++outcome.completed;
   return status != RunStatus::interrupted;
 }
 
 }  // namespace
 
-std::vector<std::string> standard_protocol_names() { return kProtocols; }
+std::vector<std::string> standard_protocol_names() {
+  return kProtocols;
+}
 
 ProtocolSettings standard_protocol(const std::string& name, const ProtocolSettings& base) {
   ProtocolSettings p = base;
@@ -138,14 +143,17 @@ EnsembleSpec load_ensemble_spec(const std::filesystem::path& file) {
     const std::string k(key.str());
     if (std::find(std::begin(kSpecKeys), std::end(kSpecKeys), k) == std::end(kSpecKeys))
       spec_error(name, node.source(), k, "unknown key; " + suggestion(k, kSpecKeys));
-    if (k == "base" && !node.value<std::string>()) spec_error(name, node.source(), k, "expected a string");
+    if (k == "base" && !node.value<std::string>())
+      spec_error(name, node.source(), k, "expected a string");
     if (k == "base") spec.base = *node.value<std::string>();
     if ((k == "piles" || k == "master_seed") && !node.is_integer())
       spec_error(name, node.source(), k, "expected an integer");
     if (k == "piles" && (spec.piles = static_cast<int>(*node.value<std::int64_t>())) < 1)
       spec_error(name, node.source(), k, "must be >= 1");
-    if (k == "master_seed") spec.master_seed = static_cast<std::uint64_t>(*node.value<std::int64_t>());
-    if (k == "protocols" && !node.is_array()) spec_error(name, node.source(), k, "expected a list of strings");
+    if (k == "master_seed")
+      spec.master_seed = static_cast<std::uint64_t>(*node.value<std::int64_t>());
+    if (k == "protocols" && !node.is_array())
+      spec_error(name, node.source(), k, "expected a list of strings");
     if (k == "protocols") check_protocol_names(name, *node.as_array(), spec);
   }
   if (spec.protocols.empty()) spec.protocols = kProtocols;
@@ -155,7 +163,8 @@ EnsembleSpec load_ensemble_spec(const std::filesystem::path& file) {
 
 std::string ensemble_spec_toml(const EnsembleSpec& spec) {
   std::string protocols;
-  for (const std::string& p : spec.protocols) protocols += (protocols.empty() ? "" : ", ") + toml_string(p);
+  for (const std::string& p : spec.protocols)
+    protocols += (protocols.empty() ? "" : ", ") + toml_string(p);
   return fmt::format(
       "# unjam ensemble: K piles x protocols (see ARCHITECTURE.md, ensembles)\n"
       "base = {}         # run preset name or run configuration file\n"
@@ -175,7 +184,8 @@ std::vector<std::vector<EnsembleRun>> plan_ensemble(const EnsembleSpec& spec) {
   std::vector<std::vector<EnsembleRun>> chains;
   for (int k = 0; k < spec.piles; ++k) {
     const std::string pile = fmt::format("pile{:03d}", k);
-    EnsembleRun deposit{"deposit_" + pile, k, "deposit", std::filesystem::path("piles") / pile, base};
+    EnsembleRun deposit{"deposit_" + pile, k, "deposit", std::filesystem::path("piles") / pile,
+                        base};
     deposit.config.name = deposit.name;
     // 63 bits: configuration integers are signed 64-bit.
     deposit.config.pile.seed = mix_seed(spec.master_seed, static_cast<std::uint64_t>(k)) >> 1;
@@ -183,8 +193,8 @@ std::vector<std::vector<EnsembleRun>> plan_ensemble(const EnsembleSpec& spec) {
     deposit.config.protocol.preset = "deposit";
     std::vector<EnsembleRun> chain{deposit};
     for (const std::string& protocol : spec.protocols) {
-      EnsembleRun run{protocol + "_" + pile, k, protocol, std::filesystem::path("runs") / protocol / pile,
-                      deposit.config};
+      EnsembleRun run{protocol + "_" + pile, k, protocol,
+                      std::filesystem::path("runs") / protocol / pile, deposit.config};
       run.config.name = run.name;
       run.config.protocol = standard_protocol(protocol, base.protocol);
       // Relative to the run directory, so an ensemble directory can be moved whole.
@@ -202,7 +212,8 @@ void prepare_ensemble(const EnsembleSpec& spec, const std::filesystem::path& dir
   const std::filesystem::path spec_file = dir / "ensemble.toml";
   if (std::filesystem::exists(spec_file) && read_text(spec_file) != text && !o.force)
     throw IoError("ensemble directory " + dir.string() +
-                  " holds another ensemble (ensemble.toml differs): pass --force or choose another directory");
+                  " holds another ensemble (ensemble.toml differs): pass --force or choose another "
+                  "directory");
   if (o.rank != 0) return;
   std::filesystem::create_directories(dir);
   write_file_atomically(spec_file, text);
@@ -244,7 +255,8 @@ EnsembleOutcome run_ensemble(const EnsembleSpec& spec, const std::filesystem::pa
   std::vector<std::thread> pool;
   for (int j = 0; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
-  if (!errors.empty()) throw IoError(fmt::format("{} run(s) failed; first: {}", errors.size(), errors.front()));
+  if (!errors.empty())
+    throw IoError(fmt::format("{} run(s) failed; first: {}", errors.size(), errors.front()));
   return outcome;
 }
 

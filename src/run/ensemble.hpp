@@ -1,6 +1,6 @@
 // Ensembles (SPEC §6): K piles × a set of protocols, each an independent run in one ensemble
-// directory. Pile k is deposited from seed mix_seed(master_seed, k) >> 1 (SplitMix64, rng.hpp), then
-// every protocol starts from that pile's pile.h5. A run's result depends only on its own
+// directory. Pile k is deposited from seed mix_seed(master_seed, k) >> 1 (SplitMix64, rng.hpp),
+// then every protocol starts from that pile's pile.h5. A run's result depends only on its own
 // configuration: never on how many run at once, on which MPI rank, or in what order.
 //
 // Layout: DIR/ensemble.toml (the resolved specification), DIR/ensemble.json (the index of runs),
@@ -18,10 +18,10 @@
 namespace unjam {
 
 struct EnsembleSpec {
-  std::string base = "quick";             // run preset or run configuration file
-  int piles = 8;                          // K
+  std::string base = "quick";  // run preset or run configuration file
+  int piles = 8;               // K
   std::uint64_t master_seed = 0;
-  std::vector<std::string> protocols;     // names from standard_protocol_names()
+  std::vector<std::string> protocols;  // names from standard_protocol_names()
 };
 
 // The paper's protocols: tilt; cycle10 and cycle18 (two cycles, θ_rev = 10°, 18°); large_cycle
@@ -37,9 +37,9 @@ std::string ensemble_spec_toml(const EnsembleSpec& spec);
 RunConfig ensemble_base_config(const EnsembleSpec& spec);
 
 struct EnsembleRun {
-  std::string name;      // e.g. cycle18_pile003
+  std::string name;  // e.g. cycle18_pile003
   int pile = 0;
-  std::string protocol;  // "deposit" for the pile's own deposition
+  std::string protocol;       // "deposit" for the pile's own deposition
   std::filesystem::path dir;  // relative to the ensemble directory
   RunConfig config;
 };

@@ -5,7 +5,9 @@
 namespace unjam {
 namespace {
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 }  // namespace
 
 void install_interrupt_handlers() {
@@ -16,7 +18,11 @@ void install_interrupt_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-bool interrupt_requested() { return g_signal != 0; }
-int interrupt_signal() { return g_signal; }
+bool interrupt_requested() {
+  return g_signal != 0;
+}
+int interrupt_signal() {
+  return g_signal;
+}
 
 }  // namespace unjam

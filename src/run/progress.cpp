@@ -41,11 +41,12 @@ void ProgressReporter::update(const ProgressSample& s) {
 std::string ProgressReporter::line(const ProgressSample& s, double rate) const {
   const double remaining = static_cast<double>(std::max<std::int64_t>(expected_steps_ - s.step, 0));
   const double eta = rate > 0 ? remaining / rate : 0.0;
-  return fmt::format("{} step {} θg {:+.3f}° {:.0f} steps/s ETA {:.0f} s sweeps/step {:.1f} "
-                     "contacts {} unconverged {}",
-                     label_, s.step, s.tilt_deg, rate, eta,
-                     steps_since_ ? static_cast<double>(sweeps_since_) / steps_since_ : 0.0,
-                     s.contacts, unconverged_);
+  return fmt::format(
+      "{} step {} θg {:+.3f}° {:.0f} steps/s ETA {:.0f} s sweeps/step {:.1f} "
+      "contacts {} unconverged {}",
+      label_, s.step, s.tilt_deg, rate, eta,
+      steps_since_ ? static_cast<double>(sweeps_since_) / steps_since_ : 0.0, s.contacts,
+      unconverged_);
 }
 
 void ProgressReporter::finish() {

@@ -36,7 +36,8 @@ bool summary_says_complete(const RunPaths& paths) {
 
 }  // namespace
 
-void create_run(const RunConfig& config, const std::filesystem::path& dir, const RunOptions& options) {
+void create_run(const RunConfig& config, const std::filesystem::path& dir,
+                const RunOptions& options) {
   validate(config);
   if (!config.pile_file.empty() && std::filesystem::path(config.pile_file).is_absolute() &&
       !std::filesystem::exists(config.pile_file))

@@ -25,13 +25,14 @@ struct RunOutcome {
 };
 
 struct RunOptions {
-  bool force = false;     // replace an existing directory
-  bool quiet = false;     // no progress on stderr
+  bool force = false;  // replace an existing directory
+  bool quiet = false;  // no progress on stderr
 };
 
 // Makes `dir` with config.toml (every value written out) and provenance.json. Refuses an
 // existing directory unless options.force.
-void create_run(const RunConfig& config, const std::filesystem::path& dir, const RunOptions& options);
+void create_run(const RunConfig& config, const std::filesystem::path& dir,
+                const RunOptions& options);
 
 // Runs (or resumes) the run in `dir` to its end or to an interrupt (SIGINT/SIGTERM).
 RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& options);

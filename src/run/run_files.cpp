@@ -75,7 +75,8 @@ PileFigures pile_figures(const World& world, const RunConfig& config) {
 }
 
 void write_summary(const RunPaths& paths, const RunConfig& config, const World& world,
-                   const ProtocolState& protocol, const RunState& state, const std::string& status) {
+                   const ProtocolState& protocol, const RunState& state,
+                   const std::string& status) {
   const PileFigures pile = pile_figures(world, config);
   std::string j = "{\n";
   j += fmt::format("  \"name\": {},\n", json_string(config.name));

@@ -28,8 +28,8 @@ std::vector<std::string> series_columns() {
   return c;
 }
 
-const std::vector<std::string> kTimingColumns{"step", "wall_seconds", "step_ms", "sweep_ms",
-                                              "sweeps", "contacts"};
+const std::vector<std::string> kTimingColumns{"step",     "wall_seconds", "step_ms",
+                                              "sweep_ms", "sweeps",       "contacts"};
 
 bool crossed(double before, double after, double angle) {
   return (before < angle && after >= angle) || (before > angle && after <= angle);
@@ -114,8 +114,11 @@ void RunLoop::take_reference_if_due() {
 
 void RunLoop::write_sample(const StepStats* st) {
   const SampleLabels l = protocol_.labels(world_);
-  std::vector<double> row{static_cast<double>(world_.step), world_.time, world_.tilt_deg,
-                          static_cast<double>(l.segment), static_cast<double>(l.branch),
+  std::vector<double> row{static_cast<double>(world_.step),
+                          world_.time,
+                          world_.tilt_deg,
+                          static_cast<double>(l.segment),
+                          static_cast<double>(l.branch),
                           static_cast<double>(l.cycle)};
   for (double v : measure_sample(world_, config_.step.h, config_.measure, state_.reference))
     row.push_back(v);
@@ -134,15 +137,16 @@ void RunLoop::write_sample(const StepStats* st) {
 void RunLoop::write_timing(const StepStats* st) {
   double step_s = 0;
   for (double s : st->stage_seconds) step_s += s;
-  timing_->write_row(std::vector<double>{static_cast<double>(world_.step), wall_seconds() - wall_start_,
-                                         1e3 * step_s, 1e3 * st->solve.sweep_seconds,
-                                         static_cast<double>(st->solve.sweeps),
-                                         static_cast<double>(st->contacts)});
+  timing_->write_row(std::vector<double>{
+      static_cast<double>(world_.step), wall_seconds() - wall_start_, 1e3 * step_s,
+      1e3 * st->solve.sweep_seconds, static_cast<double>(st->solve.sweeps),
+      static_cast<double>(st->contacts)});
 }
 
 void RunLoop::snapshot_if_due() {
   bool due = config_.output.snapshot_every > 0 && world_.step % config_.output.snapshot_every == 0;
-  for (double a : config_.output.snapshot_angles) due = due || crossed(protocol_.state().previous_tilt_deg, world_.tilt_deg, a);
+  for (double a : config_.output.snapshot_angles)
+    due = due || crossed(protocol_.state().previous_tilt_deg, world_.tilt_deg, a);
   if (due) write_snapshot(fmt::format("step{:09d}", world_.step));
 }
 
@@ -165,7 +169,8 @@ void RunLoop::write_checkpoint() {
 std::int64_t RunLoop::expected_steps() const {
   double steps = 0, angle = 0;
   for (const Segment& s : protocol_.segments()) {
-    if (s.kind == SegmentKind::rotate) steps += std::abs(s.target_deg - angle) / s.rate_deg_per_step;
+    if (s.kind == SegmentKind::rotate)
+      steps += std::abs(s.target_deg - angle) / s.rate_deg_per_step;
     if (s.kind == SegmentKind::rotate) angle = s.target_deg;
     if (s.kind == SegmentKind::hold) steps += static_cast<double>(s.steps);
     if (s.kind == SegmentKind::settle) steps += 20000;  // a guess: settling has no set length
@@ -183,7 +188,8 @@ RunOutcome RunLoop::run() {
   while (true) {
     if (interrupt_requested()) {
       write_checkpoint();
-      log_->warn("signal {}: checkpoint written at step {}, resumable", interrupt_signal(), world_.step);
+      log_->warn("signal {}: checkpoint written at step {}, resumable", interrupt_signal(),
+                 world_.step);
       outcome.status = RunStatus::interrupted;
       break;
     }

@@ -57,8 +57,8 @@ std::vector<std::uint8_t> encode_run_state(const RunState& s) {
   w.put(s.timing_bytes);
   w.put(s.reference_taken);
   w.put(s.reference.volume0);
-  for (double v : {s.reference.window.x0, s.reference.window.y0, s.reference.window.x1,
-                   s.reference.window.y1})
+  for (double v :
+       {s.reference.window.x0, s.reference.window.y0, s.reference.window.x1, s.reference.window.y1})
     w.put(v);
   w.put<std::uint64_t>(s.snapshots.size());
   for (const SnapshotEntry& e : s.snapshots) {

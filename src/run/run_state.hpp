@@ -26,7 +26,7 @@ struct RunState {
   SampleReference reference;       // V0 of ε_V and the window of C
   std::vector<SnapshotEntry> snapshots;
   std::int64_t unconverged_steps = 0;
-  double max_overlap = 0;          // largest overlap seen [m]
+  double max_overlap = 0;  // largest overlap seen [m]
 };
 
 std::vector<std::uint8_t> encode_run_state(const RunState& state);

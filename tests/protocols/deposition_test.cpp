@@ -1,11 +1,12 @@
 // Placement of a pile's disks (SPEC §3): a function of the seed alone, without overlap, inside
 // the box, diameters in [d_min, d_max], numbered from the bottom up.
+#include "deposition.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "broad_phase.hpp"
-#include "deposition.hpp"
 
 namespace unjam {
 namespace {

@@ -1,10 +1,10 @@
 // The protocol schedule: θ_g(step) follows the segments exactly, with the labels of SPEC §4.
 // A static world is enough: rotations and holds do not depend on the physics.
+#include "protocol_runner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "protocol_runner.hpp"
 
 namespace unjam {
 namespace {
