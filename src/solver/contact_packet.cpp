@@ -46,78 +46,109 @@ inline void scatter(const Velocities& v, BodyVelocity& b0, BodyVelocity& b1) {
   b1.w = v.w[1];
 }
 
-// local_update.hpp, lane by lane: local velocity, trial impulses, project_coulomb, relaxation,
-// velocity update. For a wall contact (kWall) body a is immovable and all zero: its terms are
-// exact zeros (v_b − (+0) = v_b, r_a ω_a = +0, and it would be written back unchanged), so they
+// The local problems of a packet (local_update.hpp, lane by lane): the bodies' velocities, the
+// local velocity, the trial impulses and project_coulomb. For a wall contact (kWall) body a is
+// immovable and all zero: its terms are exact zeros (v_b − (+0) = v_b, r_a ω_a = +0), so they
 // are left out, which gives the same bits.
+struct LaneSolution {
+  Velocities a, b;         // the bodies' velocities (a: not read for walls)
+  v2d rn0, rt0;            // current impulses R⁻
+  v2d rn_local, rt_local;  // local solution R⁺
+  v2m open, stick;
+};
+
 template <bool kWall>
-inline void update(ContactPacket& c, BodyVelocity* bodies, v2d omega, v2d keep) {
-  BodyVelocity& B0 = bodies[c.b[0]];
-  BodyVelocity& B1 = bodies[c.b[1]];
-  BodyVelocity& A0 = bodies[c.a[0]];
-  BodyVelocity& A1 = bodies[c.a[1]];
-  Velocities b = gather(B0, B1), a{};
+inline LaneSolution solve_lanes(const ContactPacket& c, const BodyVelocity* bodies) {
+  LaneSolution s{};
+  s.b = gather(bodies[c.b[0]], bodies[c.b[1]]);
   const v2d nx = load(c.nx), ny = load(c.ny), rb = load(c.rb);
   v2d un, ut;
   if constexpr (kWall) {
-    un = b.vx * nx + b.vy * ny;
-    ut = b.vy * nx - b.vx * ny - rb * b.w;
+    un = s.b.vx * nx + s.b.vy * ny;
+    ut = s.b.vy * nx - s.b.vx * ny - rb * s.b.w;
   } else {
-    a = gather(A0, A1);
-    const v2d dvx = b.vx - a.vx, dvy = b.vy - a.vy;
+    s.a = gather(bodies[c.a[0]], bodies[c.a[1]]);
+    const v2d dvx = s.b.vx - s.a.vx, dvy = s.b.vy - s.a.vy;
     un = dvx * nx + dvy * ny;
-    ut = dvy * nx - dvx * ny - load(c.ra) * a.w - rb * b.w;
+    ut = dvy * nx - dvx * ny - load(c.ra) * s.a.w - rb * s.b.w;
   }
-  const v2d rn0 = load(c.rn), rt0 = load(c.rt);
-  const v2d rn_trial = rn0 - (un + load(c.gap_term)) * load(c.inv_w_nn);
-  const v2d rt_trial = rt0 - ut * load(c.inv_w_tt);
+  s.rn0 = load(c.rn);
+  s.rt0 = load(c.rt);
+  const v2d rn_trial = s.rn0 - (un + load(c.gap_term)) * load(c.inv_w_nn);
+  const v2d rt_trial = s.rt0 - ut * load(c.inv_w_tt);
   // project_coulomb (local_law.hpp)
-  const v2m open = rn_trial <= v2d{};
+  s.open = rn_trial <= v2d{};
   const v2d limit = load(c.mu) * rn_trial;
-  const v2m stick = abs(rt_trial) <= limit;
-  const v2d rt_local = select(open, v2d{}, select(stick, rt_trial, copysign(limit, rt_trial)));
-  const v2d rn_local = select(open, v2d{}, rn_trial);
-  const v2d rn = omega * rn_local + keep * rn0, rt = omega * rt_local + keep * rt0;
-  const v2d drn = rn - rn0, drt = rt - rt0;
+  s.stick = abs(rt_trial) <= limit;
+  s.rt_local = select(s.open, v2d{}, select(s.stick, rt_trial, copysign(limit, rt_trial)));
+  s.rn_local = select(s.open, v2d{}, rn_trial);
+  return s;
+}
+
+// apply_impulse (local_update.hpp) lane by lane, on the velocities a, b gathered from the bodies.
+template <bool kWall>
+inline void push(const ContactPacket& c, v2d drn, v2d drt, Velocities& a, Velocities& b,
+                 BodyVelocity* bodies) {
+  BodyVelocity& B0 = bodies[c.b[0]];
+  BodyVelocity& B1 = bodies[c.b[1]];
+  const v2d nx = load(c.nx), ny = load(c.ny);
   const v2d px = drn * nx - drt * ny, py = drn * ny + drt * nx;
   b.vx += v2d{B0.inv_m, B1.inv_m} * px;
   b.vy += v2d{B0.inv_m, B1.inv_m} * py;
   b.w -= load(c.cb) * drt;
   scatter(b, B0, B1);
   if constexpr (!kWall) {
+    BodyVelocity& A0 = bodies[c.a[0]];
+    BodyVelocity& A1 = bodies[c.a[1]];
     a.vx -= v2d{A0.inv_m, A1.inv_m} * px;
     a.vy -= v2d{A0.inv_m, A1.inv_m} * py;
     a.w -= load(c.ca) * drt;
     scatter(a, A0, A1);
   }
+}
+
+// One NLGS update of the packet: local solution, relaxation R ← ω R⁺ + (1 − ω) R⁻, velocities.
+template <bool kWall>
+inline void update(ContactPacket& c, BodyVelocity* bodies, v2d omega, v2d keep) {
+  LaneSolution s = solve_lanes<kWall>(c, bodies);
+  const v2d rn = omega * s.rn_local + keep * s.rn0, rt = omega * s.rt_local + keep * s.rt0;
+  push<kWall>(c, rn - s.rn0, rt - s.rt0, s.a, s.b, bodies);
   store(c.rn, rn);
   store(c.rt, rt);
   // open → 0, stick → 1, slide → 2 (ContactStatus); a true mask lane is −1.
-  const v2m status = (v2m{2, 2} + stick) & ~open;
+  const v2m status = (v2m{2, 2} + s.stick) & ~s.open;
   c.status[0] = static_cast<ContactStatus>(status[0]);
   c.status[1] = static_cast<ContactStatus>(status[1]);
 }
 
-}  // namespace
-
-void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term, bool wall) {
-  p.nx[l] = c.nx;
-  p.ny[l] = c.ny;
-  p.ra[l] = c.ra;
-  p.rb[l] = c.rb;
-  p.ca[l] = c.ca;
-  p.cb[l] = c.cb;
-  p.gap_term[l] = gap_term;
-  p.mu[l] = c.mu;
-  p.inv_w_nn[l] = c.inv_w_nn;
-  p.inv_w_tt[l] = c.inv_w_tt;
-  p.rn[l] = c.rn;
-  p.rt[l] = c.rt;
-  p.a[l] = c.a;
-  p.b[l] = c.b;
-  p.status[l] = c.status;
-  p.wall = wall;
+template <bool kWall>
+inline void apply_impulses(const ContactPacket& c, BodyVelocity* bodies) {
+  Velocities b = gather(bodies[c.b[0]], bodies[c.b[1]]), a{};
+  if constexpr (!kWall) a = gather(bodies[c.a[0]], bodies[c.a[1]]);
+  push<kWall>(c, load(c.rn), load(c.rt), a, b, bodies);
 }
+
+template <bool kWall>
+inline void write_terms(const ContactPacket& c, const BodyVelocity* bodies,
+                        const std::uint32_t* contact_of, LocalTerms* terms) {
+  const LaneSolution s = solve_lanes<kWall>(c, bodies);
+  for (int l = 0; l < 2; ++l)
+    terms[contact_of[l]] = {s.rn0[l], s.rt0[l], s.rn_local[l], s.rt_local[l]};
+}
+
+// Calls f<true> on wall packets and f<false> on the others, in order.
+template <class F>
+inline void for_each_packet(std::size_t count, const ContactPacket* packets, F&& f) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (packets[k].wall) {
+      f.template operator()<true>(k);
+    } else {
+      f.template operator()<false>(k);
+    }
+  }
+}
+
+}  // namespace
 
 void duplicate_lane(ContactPacket& p) {
   for (double* f :
@@ -133,15 +164,22 @@ LaneContact lane(const ContactPacket& p, int l) {
           p.cb[l], p.gap_term[l], p.mu[l], p.inv_w_nn[l], p.inv_w_tt[l], p.rn[l], p.rt[l]};
 }
 
+void apply_packet_impulses(const ContactPacket* packets, std::size_t count, BodyVelocity* bodies) {
+  for_each_packet(count, packets,
+                  [&]<bool kWall>(std::size_t k) { apply_impulses<kWall>(packets[k], bodies); });
+}
+
 void sweep_packets(ContactPacket* packets, std::size_t count, BodyVelocity* bodies, double omega) {
   const v2d w = {omega, omega}, keep = {1.0 - omega, 1.0 - omega};
-  for (std::size_t k = 0; k < count; ++k) {
-    if (packets[k].wall) {
-      update<true>(packets[k], bodies, w, keep);
-    } else {
-      update<false>(packets[k], bodies, w, keep);
-    }
-  }
+  for_each_packet(count, packets,
+                  [&]<bool kWall>(std::size_t k) { update<kWall>(packets[k], bodies, w, keep); });
+}
+
+void local_terms(const ContactPacket* packets, std::size_t count, const BodyVelocity* bodies,
+                 const std::uint32_t* contact_of, LocalTerms* terms) {
+  for_each_packet(count, packets, [&]<bool kWall>(std::size_t k) {
+    write_terms<kWall>(packets[k], bodies, contact_of + 2 * k, terms);
+  });
 }
 
 }  // namespace unjam

@@ -4,8 +4,8 @@
 // Each lane does exactly the operations of the scalar update of local_update.hpp, in the same
 // order (IEEE arithmetic is the same lane by lane, and no operation is fused), so a packet gives
 // the same bits as two scalar updates. A packet with one contact duplicates it into its second
-// lane: both lanes then compute and store the same values on the same bodies, which is
-// harmless, and only lane 0 is read back.
+// lane: both lanes then read the same values, compute the same results and store them on the
+// same bodies, which is harmless; only lane 0 is read back.
 #pragma once
 
 #include <cstddef>
@@ -35,13 +35,43 @@ struct LaneContact {
   double nx, ny, ra, rb, ca, cb, gap_term, mu, inv_w_nn, inv_w_tt, rn, rt;
 };
 
-// Copies contact c into lane `lane` (0 or 1) of p; gap_term = max(0, g_m/h).
-void set_lane(ContactPacket& p, int lane, const Contact& c, double gap_term, bool wall);
+// Copies contact c into lane l (0 or 1) of p; gap_term = max(0, g_m/h).
+inline void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term, bool wall) {
+  p.nx[l] = c.nx;
+  p.ny[l] = c.ny;
+  p.ra[l] = c.ra;
+  p.rb[l] = c.rb;
+  p.ca[l] = c.ca;
+  p.cb[l] = c.cb;
+  p.gap_term[l] = gap_term;
+  p.mu[l] = c.mu;
+  p.inv_w_nn[l] = c.inv_w_nn;
+  p.inv_w_tt[l] = c.inv_w_tt;
+  p.rn[l] = c.rn;
+  p.rt[l] = c.rt;
+  p.a[l] = c.a;
+  p.b[l] = c.b;
+  p.status[l] = c.status;
+  p.wall = wall;
+}
+
 // Makes lane 1 a copy of lane 0 (a packet holding one contact).
 void duplicate_lane(ContactPacket& p);
-LaneContact lane(const ContactPacket& p, int lane);
+LaneContact lane(const ContactPacket& p, int l);
+
+// Adds the packets' impulses to the body velocities, v += M⁻¹ H R (the warm start), packet by
+// packet: for each body, the contributions arrive in the order of its contacts in the packets.
+void apply_packet_impulses(const ContactPacket* packets, std::size_t count, BodyVelocity* bodies);
 
 // One Gauss–Seidel sweep over packets[0..count) in order, relaxation ω.
 void sweep_packets(ContactPacket* packets, std::size_t count, BodyVelocity* bodies, double omega);
+
+// The check pass's local problems: for each lane, the current impulses R⁻ and the local solution
+// R⁺ (nothing is updated), written at terms[contact_of[2 × packet + lane]].
+struct LocalTerms {
+  double rn, rt, rn_local, rt_local;
+};
+void local_terms(const ContactPacket* packets, std::size_t count, const BodyVelocity* bodies,
+                 const std::uint32_t* contact_of, LocalTerms* terms);
 
 }  // namespace unjam

@@ -55,12 +55,21 @@ void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws
     ws.key[pos] = 2 * level + (wall ? 1 : 0);
     max_key = std::max(max_key, ws.key[pos]);
   }
-  // Stable counting sort of the visiting positions by key.
+  // Stable counting sort of the visiting positions by key; each key's contacts fill
+  // ⌈count/2⌉ packets.
   ws.start.assign(max_key + 2, 0);
   for (std::uint32_t key : ws.key) ++ws.start[key + 1];
+  ws.packet_count = 0;
+  for (std::uint32_t count : ws.start) ws.packet_count += (count + 1) / 2;
   for (std::size_t k = 1; k < ws.start.size(); ++k) ws.start[k] += ws.start[k - 1];
   ws.sorted.resize(n);
   for (std::size_t pos = 0; pos < n; ++pos) ws.sorted[ws.start[ws.key[pos]]++] = pos;
+}
+
+// A packet left with one contact: its second lane repeats the first.
+void duplicate(SolverWorkspace& ws, std::size_t packet) {
+  duplicate_lane(ws.packets[packet]);
+  ws.contact_of[2 * packet + 1] = ws.contact_of[2 * packet];
 }
 
 // Copies the contacts into packets in schedule order, two of the same key per packet, with
@@ -68,24 +77,27 @@ void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws
 void pack(const ContactProblem& p, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
   const double inv_h = 1.0 / p.h;
-  ws.packets.clear();
+  ws.packets.resize(ws.packet_count);  // every field of a used packet is overwritten
+  ws.contact_of.resize(2 * ws.packet_count);
   ws.position.resize(n);
+  std::size_t next = 0;  // packets used
   int lanes = 2;
   std::uint32_t key = 0;
   for (std::uint32_t pos : ws.sorted) {
     if (lanes == 2 || ws.key[pos] != key) {
-      if (lanes == 1) duplicate_lane(ws.packets.back());
-      ws.packets.emplace_back();
+      if (lanes == 1) duplicate(ws, next - 1);
+      ++next;
       lanes = 0;
       key = ws.key[pos];
     }
     const std::uint32_t k = ws.order[pos];
     const Contact& c = p.contacts[k];
-    set_lane(ws.packets.back(), lanes, c, std::max(0.0, c.gap * inv_h), key % 2 == 1);
-    ws.position[k] = 2 * static_cast<std::uint32_t>(ws.packets.size() - 1) + lanes;
+    set_lane(ws.packets[next - 1], lanes, c, std::max(0.0, c.gap * inv_h), key % 2 == 1);
+    ws.position[k] = 2 * static_cast<std::uint32_t>(next - 1) + lanes;
+    ws.contact_of[ws.position[k]] = k;
     ++lanes;
   }
-  if (lanes == 1) duplicate_lane(ws.packets.back());
+  if (lanes == 1) duplicate(ws, next - 1);
   ws.w_nn.resize(n);
   ws.w_tt.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -94,7 +106,8 @@ void pack(const ContactProblem& p, SolverWorkspace& ws) {
   }
 }
 
-void unpack(const SolverWorkspace& ws, ContactProblem& p) {
+// Writes the impulses and statuses back to the problem's contacts, and counts the statuses.
+void unpack(const SolverWorkspace& ws, ContactProblem& p, SolveStats& stats) {
   for (std::size_t k = 0; k < p.contacts.size(); ++k) {
     Contact& c = p.contacts[k];
     const ContactPacket& packet = ws.packets[ws.position[k] / 2];
@@ -102,6 +115,9 @@ void unpack(const SolverWorkspace& ws, ContactProblem& p) {
     c.rn = packet.rn[l];
     c.rt = packet.rt[l];
     c.status = packet.status[l];
+    stats.open += c.status == ContactStatus::open;
+    stats.stick += c.status == ContactStatus::stick;
+    stats.slide += c.status == ContactStatus::slide;
   }
 }
 
@@ -125,32 +141,28 @@ std::int32_t require_immovable_walls(const ContactProblem& p) {
   return static_cast<std::int32_t>(n_disks);
 }
 
-void count_statuses(const ContactProblem& p, SolveStats& stats) {
-  for (const Contact& c : p.contacts) {
-    stats.open += c.status == ContactStatus::open;
-    stats.stick += c.status == ContactStatus::stick;
-    stats.slide += c.status == ContactStatus::slide;
-  }
-}
-
 // Sums of the norms (see convergence_norms), accumulated contact by contact in problem order.
 // With R⁻ the current impulse, R⁺ the local solution and the diagonal W block:
 class NormSums {
  public:
-  void add(double rn, double rt, const LocalSolution& s, double w_nn, double w_tt) {
-    const double mrn = 0.5 * (rn + s.rn), mrt = 0.5 * (rt + s.rt);
+  // R⁻ = (rn, rt), R⁺ = (rn_local, rt_local).
+  void add(double rn, double rt, double rn_local, double rt_local, double w_nn, double w_tt) {
+    const double mrn = 0.5 * (rn + rn_local), mrt = 0.5 * (rt + rt_local);
     if (mrn == 0.0 && mrt == 0.0) return;
     ++n_;
-    const double dun = w_nn * (s.rn - rn), dut = w_tt * (s.rt - rt);
+    const double dun = w_nn * (rn_local - rn), dut = w_tt * (rt_local - rt);
     const double du2 = dun * dun + dut * dut, r2 = mrn * mrn + mrt * mrt;
-    const double wrn0 = w_nn * rn, wrt0 = w_tt * rt, wrn1 = w_nn * s.rn, wrt1 = w_tt * s.rt;
+    const double wrn0 = w_nn * rn, wrt0 = w_tt * rt, wrn1 = w_nn * rn_local, wrt1 = w_tt * rt_local;
     wr2_ += 0.5 * (wrn0 * wrn0 + wrt0 * wrt0 + wrn1 * wrn1 + wrt1 * wrt1);
-    wrr_ += 0.5 * (rn * wrn0 + rt * wrt0 + s.rn * wrn1 + s.rt * wrt1);
+    wrr_ += 0.5 * (rn * wrn0 + rt * wrt0 + rn_local * wrn1 + rt_local * wrt1);
     du2_ += du2;
     du2r2_ += du2 * r2;
     rdu_ += mrn * dun + mrt * dut;
-    max_du_ = std::max(max_du_, std::sqrt(du2));
-    max_dur_ = std::max(max_dur_, std::sqrt(du2 * r2));
+    // The maxima of |ΔU| and |ΔU||R̄| are taken on the squares: √ is monotonic and correctly
+    // rounded, so √(max x) = max √x exactly, for one square root per check instead of two per
+    // contact.
+    max_du2_ = std::max(max_du2_, du2);
+    max_du2r2_ = std::max(max_du2r2_, du2 * r2);
   }
 
   ConvergenceNorms norms(double tol) const {
@@ -161,23 +173,26 @@ class NormSums {
     norms.quad_dv = std::sqrt(du2_ / n_) / (quad_wr * tol);
     norms.quad_dvr = std::sqrt(du2r2_ / n_) / (mean_wrr * tol);
     norms.mean_dvor = rdu_ / (wrr_ * tol);
-    norms.maxm_dv = max_du_ / (quad_wr * tol);
-    norms.maxm_dvr = max_dur_ / (mean_wrr * tol);
+    norms.maxm_dv = std::sqrt(max_du2_) / (quad_wr * tol);
+    norms.maxm_dvr = std::sqrt(max_du2r2_) / (mean_wrr * tol);
     return norms;
   }
 
  private:
-  double wr2_ = 0, wrr_ = 0, du2_ = 0, du2r2_ = 0, rdu_ = 0, max_du_ = 0, max_dur_ = 0;
+  double wr2_ = 0, wrr_ = 0, du2_ = 0, du2r2_ = 0, rdu_ = 0, max_du2_ = 0, max_du2r2_ = 0;
   int n_ = 0;
 };
 
-// The check pass on the packets, in problem order (the sums' rounding depends on it).
-ConvergenceNorms check(const ContactProblem& p, const SolverWorkspace& ws, double tol) {
+// The check pass: the local solutions on the packets, then the sums in problem order (their
+// rounding depends on the order).
+ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol) {
+  ws.terms.resize(p.contacts.size());
+  local_terms(ws.packets.data(), ws.packet_count, p.bodies.data(), ws.contact_of.data(),
+              ws.terms.data());
   NormSums sums;
   for (std::size_t k = 0; k < p.contacts.size(); ++k) {
-    const LaneContact c = lane(ws.packets[ws.position[k] / 2], ws.position[k] % 2);
-    const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
-    sums.add(c.rn, c.rt, local_solution(c, u, c.gap_term), ws.w_nn[k], ws.w_tt[k]);
+    const LocalTerms& t = ws.terms[k];
+    sums.add(t.rn, t.rt, t.rn_local, t.rt_local, ws.w_nn[k], ws.w_tt[k]);
   }
   return sums.norms(tol);
 }
@@ -210,7 +225,7 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
   for (const Contact& c : p.contacts) {
     const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
     const LocalSolution s = local_solution(c, u, std::max(0.0, c.gap * inv_h));
-    sums.add(c.rn, c.rt, s, c.w_nn(), c.w_tt());
+    sums.add(c.rn, c.rt, s.rn, s.rt, c.w_nn(), c.w_tt());
   }
   return sums.norms(tol);
 }
@@ -223,7 +238,6 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s) {
 SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWorkspace& ws) {
   SolveStats stats;
   const std::int32_t n_disks = require_immovable_walls(p);
-  apply_warm_start(p);
   if (p.contacts.empty()) {
     stats.converged = true;
     return stats;
@@ -231,11 +245,18 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   visiting_order(p.contacts.size(), s, ws.order);
   schedule(p, n_disks, ws);
   pack(p, ws);
+  // The warm start in packet order adds each body's contributions in the order of its contacts
+  // in the visiting order; without shuffle that is the problem order, as the scalar loop.
+  if (s.shuffle) {
+    apply_warm_start(p);
+  } else {
+    apply_packet_impulses(ws.packets.data(), ws.packet_count, p.bodies.data());
+  }
   while (stats.sweeps < s.max_sweeps) {
     const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
     for (int k = 0; k < batch; ++k)
-      sweep_packets(ws.packets.data(), ws.packets.size(), p.bodies.data(), s.relaxation);
+      sweep_packets(ws.packets.data(), ws.packet_count, p.bodies.data(), s.relaxation);
     stats.sweeps += batch;
     const auto t1 = Clock::now();
     stats.norms = check(p, ws, s.tol);
@@ -244,8 +265,7 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     stats.check_seconds += seconds_since(t1);
     if ((stats.converged = is_converged(stats.norms, s.norm))) break;
   }
-  unpack(ws, p);
-  count_statuses(p, stats);
+  unpack(ws, p, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

@@ -46,15 +46,19 @@ struct SolveStats {
 // gives the same bits as one with a used workspace. The members are the internals of nlgs.cpp;
 // callers only keep the object alive.
 struct SolverWorkspace {
-  std::vector<ContactPacket> packets;   // the contacts in schedule order, two by two
-  std::vector<std::uint32_t> position;  // contact k of the problem is lane position[k] % 2 of
-                                        // packet position[k] / 2
-  std::vector<double> w_nn, w_tt;       // W_nn, W_tt of contact k (check pass)
-  std::vector<std::uint32_t> order;     // visiting order of the contacts (shuffle)
-  std::vector<std::uint32_t> key;       // schedule key of the contact visited at each position
-  std::vector<std::uint32_t> start;     // counting-sort buckets of the keys
-  std::vector<std::uint32_t> sorted;    // visiting positions in schedule order
-  std::vector<std::uint32_t> last;      // per body: level of the last contact touching it
+  std::vector<ContactPacket> packets;     // the contacts in schedule order, two by two
+  std::vector<std::uint32_t> position;    // contact k is lane position[k] % 2 of packet
+                                          // position[k] / 2
+  std::vector<std::uint32_t> contact_of;  // inverse: the contact in lane l of packet p is
+                                          // contact_of[2p + l] (a duplicated lane: the same)
+  std::vector<LocalTerms> terms;          // check pass: R⁻ and R⁺ of contact k
+  std::vector<double> w_nn, w_tt;         // W_nn, W_tt of contact k (check pass)
+  std::vector<std::uint32_t> order;       // visiting order of the contacts (shuffle)
+  std::vector<std::uint32_t> key;         // schedule key of the contact visited at each position
+  std::vector<std::uint32_t> start;       // counting-sort buckets of the keys
+  std::vector<std::uint32_t> sorted;      // visiting positions in schedule order
+  std::vector<std::uint32_t> last;        // per body: level of the last contact touching it
+  std::size_t packet_count = 0;           // packets in use
 };
 
 class SolverNotConverged : public std::runtime_error {
