@@ -21,13 +21,24 @@ def start(*args):
                             stderr=subprocess.DEVNULL)
 
 
+def wait_for_two_checkpoints(proc, run, timeout=60):
+    """Waits until the run has written both checkpoint generations (it checkpoints every 30 ms),
+    so a signal then lands mid-run whatever the machine's load."""
+    deadline = time.monotonic() + timeout
+    while not (run / "checkpoint" / "checkpoint.1").exists():
+        if proc.poll() is not None or time.monotonic() > deadline:
+            raise AssertionError("the run ended before its second checkpoint: make it longer")
+        time.sleep(0.01)
+
+
 class Resume(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         _, pile = tiny_pile(1)
-        # Slower than the schedule test (0.002 deg/step): long enough to be interrupted.
-        cls.config = write_config(cls.tmp.name, pile, [("rate = 0.01", "rate = 0.002")])
+        # Slower than the schedule test (0.001 deg/step, 27 000 steps): long enough to be
+        # interrupted several times.
+        cls.config = write_config(cls.tmp.name, pile, [("rate = 0.01", "rate = 0.001")])
         cls.reference = pathlib.Path(cls.tmp.name) / "reference"
         t0 = time.monotonic()
         unjam("run", cls.config, "-o", cls.reference, "-q")
@@ -64,7 +75,7 @@ class Resume(unittest.TestCase):
     def test_sigterm_checkpoints_and_exits_resumable(self):
         run = pathlib.Path(self.tmp.name) / "terminated"
         proc = start("run", self.config, "-o", run)
-        time.sleep(0.4 * self.duration)
+        wait_for_two_checkpoints(proc, run)
         proc.send_signal(signal.SIGTERM)
         self.assertEqual(proc.wait(), RESUMABLE)
         self.assertFalse((run / "summary.json").exists())
@@ -75,7 +86,7 @@ class Resume(unittest.TestCase):
     def test_truncated_newest_checkpoint_falls_back_to_the_older(self):
         run = pathlib.Path(self.tmp.name) / "truncated"
         proc = start("run", self.config, "-o", run)
-        time.sleep(0.5 * self.duration)
+        wait_for_two_checkpoints(proc, run)
         proc.send_signal(signal.SIGTERM)
         self.assertEqual(proc.wait(), RESUMABLE)
         files = list((run / "checkpoint").glob("checkpoint.*"))
