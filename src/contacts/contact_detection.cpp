@@ -5,25 +5,30 @@
 namespace unjam {
 namespace {
 
-Contact disk_disk_contact(const Disks& d, std::span<const double> x, std::span<const double> y,
-                          std::int32_t a, std::int32_t b, double mu) {
-  const double dx = x[b] - x[a], dy = y[b] - y[a];
-  const double dist = std::sqrt(dx * dx + dy * dy);
-  Contact c;
+// Two doubles divided at once (GCC/Clang vector extension): the same IEEE quotients as two
+// scalar divisions, at half the cost: detection does four divisions per contact.
+using v2d = double __attribute__((vector_size(16)));
+
+// Fills c as the contact of disks a < b at distance dist = |x_b − x_a| (gap below the alert
+// distance). In place: a Contact built on the stack and copied costs more than the divisions
+// (its fields are written as 8-byte halves and read back as 16-byte blocks).
+void disk_disk_contact(Contact& c, const Disks& d, double dx, double dy, double dist, double gap,
+                       std::int32_t a, std::int32_t b, double mu) {
   c.a = a;
   c.b = b;
-  c.nx = dx / dist;
-  c.ny = dy / dist;
+  const v2d n = v2d{dx, dy} / v2d{dist, dist};
+  c.nx = n[0];
+  c.ny = n[1];
   c.ra = d.r[a];
   c.rb = d.r[b];
   c.ca = d.r[a] * d.inv_i[a];
   c.cb = d.r[b] * d.inv_i[b];
-  c.gap = dist - d.r[a] - d.r[b];
+  c.gap = gap;
   c.mu = mu;
   const double w_nn = d.inv_m[a] + d.inv_m[b];
-  c.inv_w_nn = 1.0 / w_nn;
-  c.inv_w_tt = 1.0 / (w_nn + c.ra * c.ca + c.rb * c.cb);
-  return c;
+  const v2d inv_w = v2d{1.0, 1.0} / v2d{w_nn, w_nn + c.ra * c.ca + c.rb * c.cb};
+  c.inv_w_nn = inv_w[0];
+  c.inv_w_tt = inv_w[1];
 }
 
 Contact disk_wall_contact(const Disks& d, Vec2 centre, const Box& box, Wall wall, std::int32_t b,
@@ -49,9 +54,13 @@ void detect_contacts(const Disks& disks, std::span<const double> x, std::span<co
                      const Box& box, const DetectionSettings& s, BroadPhase& broad_phase,
                      std::vector<Contact>& contacts) {
   contacts.clear();
-  for (const CandidatePair& p : broad_phase.find_pairs(x, y, disks.r, s.alert)) {
-    Contact c = disk_disk_contact(disks, x, y, p.i, p.j, s.mu_grain);
-    if (c.gap < s.alert) contacts.push_back(c);
+  const std::vector<double>& r = disks.r;
+  for (const CandidatePair& p : broad_phase.find_pairs(x, y, r, s.alert)) {
+    const double dx = x[p.j] - x[p.i], dy = y[p.j] - y[p.i];
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    const double gap = dist - r[p.i] - r[p.j];
+    if (gap < s.alert)
+      disk_disk_contact(contacts.emplace_back(), disks, dx, dy, dist, gap, p.i, p.j, s.mu_grain);
   }
   for (Wall wall : kWalls) {
     for (std::int32_t i = 0; i < static_cast<std::int32_t>(disks.size()); ++i) {

@@ -11,15 +11,6 @@ Vec2 Box::inward_normal(Wall wall) const {
   return {};
 }
 
-double Box::distance(Wall wall, Vec2 p) const {
-  switch (wall) {
-    case Wall::bottom: return p.y;
-    case Wall::left: return p.x;
-    case Wall::right: return length - p.x;
-  }
-  return 0.0;
-}
-
 Vec2 Box::project(Wall wall, Vec2 p) const {
   switch (wall) {
     case Wall::bottom: return {p.x, 0.0};

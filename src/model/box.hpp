@@ -17,8 +17,16 @@ struct Box {
 
   // Unit normal of the wall pointing into the box.
   Vec2 inward_normal(Wall wall) const;
-  // Signed distance of point p from the wall, positive inside the box [m].
-  double distance(Wall wall, Vec2 p) const;
+  // Signed distance of point p from the wall, positive inside the box [m]. Inline: contact
+  // detection calls it for every disk and wall at every step.
+  double distance(Wall wall, Vec2 p) const {
+    switch (wall) {
+      case Wall::bottom: return p.y;
+      case Wall::left: return p.x;
+      case Wall::right: return length - p.x;
+    }
+    return 0.0;
+  }
   // Foot of the perpendicular from p on the wall line [m].
   Vec2 project(Wall wall, Vec2 p) const;
 };

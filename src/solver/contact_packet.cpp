@@ -159,11 +159,6 @@ void duplicate_lane(ContactPacket& p) {
   p.status[1] = p.status[0];
 }
 
-LaneContact lane(const ContactPacket& p, int l) {
-  return {p.a[l],  p.b[l],        p.nx[l], p.ny[l],       p.ra[l],       p.rb[l], p.ca[l],
-          p.cb[l], p.gap_term[l], p.mu[l], p.inv_w_nn[l], p.inv_w_tt[l], p.rn[l], p.rt[l]};
-}
-
 void apply_packet_impulses(const ContactPacket* packets, std::size_t count, BodyVelocity* bodies) {
   for_each_packet(count, packets,
                   [&]<bool kWall>(std::size_t k) { apply_impulses<kWall>(packets[k], bodies); });

@@ -29,12 +29,6 @@ struct alignas(16) ContactPacket {
   bool wall;  // wall contacts: body a immovable, never written
 };
 
-// One lane of a packet as a plain contact, for scalar code (local_update.hpp).
-struct LaneContact {
-  std::int32_t a, b;
-  double nx, ny, ra, rb, ca, cb, gap_term, mu, inv_w_nn, inv_w_tt, rn, rt;
-};
-
 // Copies contact c into lane l (0 or 1) of p; gap_term = max(0, g_m/h).
 inline void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term, bool wall) {
   p.nx[l] = c.nx;
@@ -57,7 +51,6 @@ inline void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term,
 
 // Makes lane 1 a copy of lane 0 (a packet holding one contact).
 void duplicate_lane(ContactPacket& p);
-LaneContact lane(const ContactPacket& p, int l);
 
 // Adds the packets' impulses to the body velocities, v += M⁻¹ H R (the warm start), packet by
 // packet: for each body, the contributions arrive in the order of its contacts in the packets.

@@ -101,7 +101,10 @@ double max_overlap(const World& w) {
   for (const Contact& c : w.contacts) {
     double gap;
     if (c.a < n) {
-      gap = std::hypot(d.x[c.b] - d.x[c.a], d.y[c.b] - d.y[c.a]) - d.r[c.a] - d.r[c.b];
+      // The distance as detection computes it (√(dx² + dy²), not hypot: the same rounding as
+      // the gaps the solver sees, and several times cheaper).
+      const double dx = d.x[c.b] - d.x[c.a], dy = d.y[c.b] - d.y[c.a];
+      gap = std::sqrt(dx * dx + dy * dy) - d.r[c.a] - d.r[c.b];
     } else {
       gap = w.box.distance(static_cast<Wall>(c.a - n), d.centre(c.b)) - d.r[c.b];
     }

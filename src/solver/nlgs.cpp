@@ -66,59 +66,62 @@ void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws
   for (std::size_t pos = 0; pos < n; ++pos) ws.sorted[ws.start[ws.key[pos]]++] = pos;
 }
 
-// A packet left with one contact: its second lane repeats the first.
-void duplicate(SolverWorkspace& ws, std::size_t packet) {
-  duplicate_lane(ws.packets[packet]);
-  ws.contact_of[2 * packet + 1] = ws.contact_of[2 * packet];
-}
-
-// Copies the contacts into packets in schedule order, two of the same key per packet, with
-// max(0, g_m/h) and the W blocks of the check pass computed once for the solve.
-void pack(const ContactProblem& p, SolverWorkspace& ws) {
+// Copies the contacts into packets in schedule order, two of the same key per packet (a packet
+// left with one contact repeats it in its second lane), with max(0, g_m/h) and the W blocks of
+// the check pass computed once for the solve. The lanes are assigned first, then the contacts
+// are read in their own order, which streams through memory instead of jumping.
+void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
-  const double inv_h = 1.0 / p.h;
   ws.packets.resize(ws.packet_count);  // every field of a used packet is overwritten
   ws.contact_of.resize(2 * ws.packet_count);
   ws.position.resize(n);
-  std::size_t next = 0;  // packets used
-  int lanes = 2;
+  ws.singles.clear();
+  std::uint32_t next = 0;  // next free lane, 2 × packet + lane
   std::uint32_t key = 0;
   for (std::uint32_t pos : ws.sorted) {
-    if (lanes == 2 || ws.key[pos] != key) {
-      if (lanes == 1) duplicate(ws, next - 1);
+    if (next % 2 == 1 && ws.key[pos] != key) {
+      ws.singles.push_back(next / 2);
       ++next;
-      lanes = 0;
-      key = ws.key[pos];
     }
-    const std::uint32_t k = ws.order[pos];
-    const Contact& c = p.contacts[k];
-    set_lane(ws.packets[next - 1], lanes, c, std::max(0.0, c.gap * inv_h), key % 2 == 1);
-    ws.position[k] = 2 * static_cast<std::uint32_t>(next - 1) + lanes;
-    ws.contact_of[ws.position[k]] = k;
-    ++lanes;
+    key = ws.key[pos];
+    ws.position[ws.order[pos]] = next;
+    ws.contact_of[next++] = ws.order[pos];
   }
-  if (lanes == 1) duplicate(ws, next - 1);
+  if (next % 2 == 1) ws.singles.push_back(next / 2);
+  const double inv_h = 1.0 / p.h;
   ws.w_nn.resize(n);
   ws.w_tt.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    ws.w_nn[k] = p.contacts[k].w_nn();
-    ws.w_tt[k] = p.contacts[k].w_tt();
+    const Contact& c = p.contacts[k];
+    set_lane(ws.packets[ws.position[k] / 2], ws.position[k] % 2, c, std::max(0.0, c.gap * inv_h),
+             c.a >= n_disks);
+    ws.w_nn[k] = c.w_nn();
+    ws.w_tt[k] = c.w_tt();
+  }
+  for (std::uint32_t packet : ws.singles) {
+    duplicate_lane(ws.packets[packet]);
+    ws.contact_of[2 * packet + 1] = ws.contact_of[2 * packet];
   }
 }
 
-// Writes the impulses and statuses back to the problem's contacts, and counts the statuses.
+// Writes the impulses and statuses back to the problem's contacts, packet by packet, and counts
+// the statuses (a repeated lane once).
 void unpack(const SolverWorkspace& ws, ContactProblem& p, SolveStats& stats) {
-  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
-    Contact& c = p.contacts[k];
-    const ContactPacket& packet = ws.packets[ws.position[k] / 2];
-    const int l = static_cast<int>(ws.position[k] % 2);
-    c.rn = packet.rn[l];
-    c.rt = packet.rt[l];
-    c.status = packet.status[l];
-    stats.open += c.status == ContactStatus::open;
-    stats.stick += c.status == ContactStatus::stick;
-    stats.slide += c.status == ContactStatus::slide;
+  int counts[3] = {0, 0, 0};
+  for (std::size_t q = 0; q < ws.packet_count; ++q) {
+    const ContactPacket& packet = ws.packets[q];
+    const int lanes = ws.contact_of[2 * q] == ws.contact_of[2 * q + 1] ? 1 : 2;
+    for (int l = 0; l < lanes; ++l) {
+      Contact& c = p.contacts[ws.contact_of[2 * q + l]];
+      c.rn = packet.rn[l];
+      c.rt = packet.rt[l];
+      c.status = packet.status[l];
+      ++counts[static_cast<int>(c.status)];
+    }
   }
+  stats.open = counts[0];
+  stats.stick = counts[1];
+  stats.slide = counts[2];
 }
 
 // Adds the warm-start impulses to the free velocities: v = v_free + M⁻¹ H R.
@@ -244,7 +247,7 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   }
   visiting_order(p.contacts.size(), s, ws.order);
   schedule(p, n_disks, ws);
-  pack(p, ws);
+  pack(p, n_disks, ws);
   // The warm start in packet order adds each body's contributions in the order of its contacts
   // in the visiting order; without shuffle that is the problem order, as the scalar loop.
   if (s.shuffle) {

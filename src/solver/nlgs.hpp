@@ -58,6 +58,7 @@ struct SolverWorkspace {
   std::vector<std::uint32_t> start;       // counting-sort buckets of the keys
   std::vector<std::uint32_t> sorted;      // visiting positions in schedule order
   std::vector<std::uint32_t> last;        // per body: level of the last contact touching it
+  std::vector<std::uint32_t> singles;     // packets holding one contact
   std::size_t packet_count = 0;           // packets in use
 };
 
