@@ -101,10 +101,11 @@ ProblemTiming time_problem(const ContactProblem& problem, const SolverSettings& 
   ProblemTiming p;
   p.contacts = problem.contacts.size();
   double best = 1e300, best_sweep = 1e300;
+  SolverWorkspace workspace;  // reused, as MoreauJean does
   for (int r = 0; r < repeats; ++r) {
     ContactProblem copy = problem;
     const auto t0 = Clock::now();
-    const SolveStats st = solve_contacts(copy, s);
+    const SolveStats st = solve_contacts(copy, s, workspace);
     best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
     best_sweep = std::min(best_sweep, st.sweep_seconds);
     p.sweeps = st.sweeps;

@@ -107,11 +107,26 @@ inline void push(const ContactPacket& c, v2d drn, v2d drt, Velocities& a, Veloci
   }
 }
 
-// One NLGS update of the packet: local solution, relaxation R ← ω R⁺ + (1 − ω) R⁻, velocities.
-template <bool kWall>
+// The relaxation R ← ω R⁺ + (1 − ω) R⁻. At ω = 1 (kPlain) the products by 1 are exact and
+// R_n⁺ + 0 · R_n⁻ = R_n⁺ (R_n⁺ is +0 or positive, R_n⁻ finite), so R_n = R_n⁺ is the same value;
+// R_t⁺ can be −0, where adding 0 · R_t⁻ (= ±0) decides the sign, so that term stays.
+template <bool kPlain>
+inline void relax(const LaneSolution& s, v2d omega, v2d keep, v2d& rn, v2d& rt) {
+  if constexpr (kPlain) {
+    rn = s.rn_local;
+    rt = s.rt_local + keep * s.rt0;
+  } else {
+    rn = omega * s.rn_local + keep * s.rn0;
+    rt = omega * s.rt_local + keep * s.rt0;
+  }
+}
+
+// One NLGS update of the packet: local solution, relaxation, velocities.
+template <bool kWall, bool kPlain>
 inline void update(ContactPacket& c, BodyVelocity* bodies, v2d omega, v2d keep) {
   LaneSolution s = solve_lanes<kWall>(c, bodies);
-  const v2d rn = omega * s.rn_local + keep * s.rn0, rt = omega * s.rt_local + keep * s.rt0;
+  v2d rn, rt;
+  relax<kPlain>(s, omega, keep, rn, rt);
   push<kWall>(c, rn - s.rn0, rt - s.rt0, s.a, s.b, bodies);
   store(c.rn, rn);
   store(c.rt, rt);
@@ -166,8 +181,15 @@ void apply_packet_impulses(const ContactPacket* packets, std::size_t count, Body
 
 void sweep_packets(ContactPacket* packets, std::size_t count, BodyVelocity* bodies, double omega) {
   const v2d w = {omega, omega}, keep = {1.0 - omega, 1.0 - omega};
-  for_each_packet(count, packets,
-                  [&]<bool kWall>(std::size_t k) { update<kWall>(packets[k], bodies, w, keep); });
+  if (omega == 1.0) {
+    for_each_packet(count, packets, [&]<bool kWall>(std::size_t k) {
+      update<kWall, true>(packets[k], bodies, w, keep);
+    });
+  } else {
+    for_each_packet(count, packets, [&]<bool kWall>(std::size_t k) {
+      update<kWall, false>(packets[k], bodies, w, keep);
+    });
+  }
 }
 
 void local_terms(const ContactPacket* packets, std::size_t count, const BodyVelocity* bodies,
