@@ -9,26 +9,17 @@ namespace {
 // scalar divisions, at half the cost: detection does four divisions per contact.
 using v2d = double __attribute__((vector_size(16)));
 
-// Fills c as the contact of disks a < b at distance dist = |x_b − x_a| (gap below the alert
-// distance). In place: a Contact built on the stack and copied costs more than the divisions
-// (its fields are written as 8-byte halves and read back as 16-byte blocks).
-void disk_disk_contact(Contact& c, const Disks& d, double dx, double dy, double dist, double gap,
-                       std::int32_t a, std::int32_t b, double mu) {
-  c.a = a;
-  c.b = b;
+// Appends the contact of disks a < b at distance dist = |x_b − x_a| (gap below the alert
+// distance), constructed in place from all its fields: a Contact built on the stack and copied,
+// or value-initialised and then filled, costs more than the divisions.
+void add_disk_disk_contact(std::vector<Contact>& contacts, const Disks& d, double dx, double dy,
+                           double dist, double gap, std::int32_t a, std::int32_t b, double mu) {
   const v2d n = v2d{dx, dy} / v2d{dist, dist};
-  c.nx = n[0];
-  c.ny = n[1];
-  c.ra = d.r[a];
-  c.rb = d.r[b];
-  c.ca = d.r[a] * d.inv_i[a];
-  c.cb = d.r[b] * d.inv_i[b];
-  c.gap = gap;
-  c.mu = mu;
+  const double ra = d.r[a], rb = d.r[b], ca = d.r[a] * d.inv_i[a], cb = d.r[b] * d.inv_i[b];
   const double w_nn = d.inv_m[a] + d.inv_m[b];
-  const v2d inv_w = v2d{1.0, 1.0} / v2d{w_nn, w_nn + c.ra * c.ca + c.rb * c.cb};
-  c.inv_w_nn = inv_w[0];
-  c.inv_w_tt = inv_w[1];
+  const v2d inv_w = v2d{1.0, 1.0} / v2d{w_nn, w_nn + ra * ca + rb * cb};
+  contacts.emplace_back(a, b, n[0], n[1], ra, rb, ca, cb, gap, mu, inv_w[0], inv_w[1], 0.0, 0.0,
+                        ContactStatus::open);
 }
 
 Contact disk_wall_contact(const Disks& d, Vec2 centre, const Box& box, Wall wall, std::int32_t b,
@@ -60,7 +51,7 @@ void detect_contacts(const Disks& disks, std::span<const double> x, std::span<co
     const double dist = std::sqrt(dx * dx + dy * dy);
     const double gap = dist - r[p.i] - r[p.j];
     if (gap < s.alert)
-      disk_disk_contact(contacts.emplace_back(), disks, dx, dy, dist, gap, p.i, p.j, s.mu_grain);
+      add_disk_disk_contact(contacts, disks, dx, dy, dist, gap, p.i, p.j, s.mu_grain);
   }
   for (Wall wall : kWalls) {
     for (std::int32_t i = 0; i < static_cast<std::int32_t>(disks.size()); ++i) {

@@ -102,9 +102,13 @@ double max_overlap(const World& w) {
     double gap;
     if (c.a < n) {
       // The distance as detection computes it (√(dx² + dy²), not hypot: the same rounding as
-      // the gaps the solver sees, and several times cheaper).
+      // the gaps the solver sees). Its square root is taken only if the pair can beat the
+      // worst so far: overlap > worst needs dist < r_a + r_b − worst (with a margin of 1e-12
+      // relative, far above rounding, so no candidate is skipped wrongly).
       const double dx = d.x[c.b] - d.x[c.a], dy = d.y[c.b] - d.y[c.a];
-      gap = std::sqrt(dx * dx + dy * dy) - d.r[c.a] - d.r[c.b];
+      const double dist2 = dx * dx + dy * dy, reach = d.r[c.a] + d.r[c.b] - worst;
+      if (dist2 > reach * reach * (1.0 + 1e-12)) continue;
+      gap = std::sqrt(dist2) - d.r[c.a] - d.r[c.b];
     } else {
       gap = w.box.distance(static_cast<Wall>(c.a - n), d.centre(c.b)) - d.r[c.b];
     }
