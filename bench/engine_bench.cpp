@@ -97,11 +97,13 @@ TiltTotals tilt(World& w, int steps, double rate, const StepSettings& s,
   return t;
 }
 
-ProblemTiming time_problem(const ContactProblem& problem, const SolverSettings& s, int repeats) {
+ProblemTiming time_problem(const ContactProblem& problem, const SolverSettings& s, int repeats,
+                           int lanes) {
   ProblemTiming p;
   p.contacts = problem.contacts.size();
   double best = 1e300, best_sweep = 1e300;
   SolverWorkspace workspace;  // reused, as MoreauJean does
+  workspace.lanes = lanes;
   for (int r = 0; r < repeats; ++r) {
     ContactProblem copy = problem;
     const auto t0 = Clock::now();
@@ -166,7 +168,7 @@ int main(int argc, char** argv) {
   using namespace unjam;
   using namespace unjam::bench;
   CLI::App app{"engine_bench: time the engine on a deposited pile"};
-  int disks = 4000, steps = 1000, problems = 3, repeats = 3, runs = 3;
+  int disks = 4000, steps = 1000, problems = 3, repeats = 3, runs = 3, lanes = 0;
   std::uint64_t seed = 1;
   std::string machine = host_name(), cache,
               results_dir = std::string(UNJAM_SOURCE_DIR) + "/bench/results", note;
@@ -177,6 +179,7 @@ int main(int argc, char** argv) {
   app.add_option("--problems", problems, "captured problems timed");
   app.add_option("--repeats", repeats, "solves of each captured problem");
   app.add_option("--runs", runs, "tilt runs, the fastest is reported");
+  app.add_option("--lanes", lanes, "packet width of the replayed solves: 0 (widest), 2 or 4");
   app.add_option("--machine", machine, "name of the results file bench/results/<machine>.csv");
   app.add_option("--cache", cache, "pile cache file (default: next to the executable)");
   app.add_option("--results-dir", results_dir, "directory of the results CSV files");
@@ -210,7 +213,7 @@ int main(int argc, char** argv) {
   }
   ProblemTiming prob;
   for (const ContactProblem& p : captured) {
-    const ProblemTiming pt = time_problem(p, s.solver, repeats);
+    const ProblemTiming pt = time_problem(p, s.solver, repeats, lanes);
     prob.ms += pt.ms / captured.size();
     prob.sweeps += pt.sweeps;
     prob.ns_update += pt.ns_update / captured.size();

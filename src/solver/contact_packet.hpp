@@ -1,11 +1,12 @@
-// The unit of work of the NLGS sweep: two contacts of one level of the schedule (nlgs.cpp), which
-// share no body, updated side by side in the two lanes of a vector register.
+// The unit of work of the NLGS sweep: W contacts of one level of the schedule (nlgs.cpp), which
+// share no body, updated side by side in the W lanes of a vector register: W = 2 (SSE2 on
+// x86-64, NEON on AArch64: always available) or W = 4 (AVX, when the processor has it).
 //
 // Each lane does exactly the operations of the scalar update of local_update.hpp, in the same
 // order (IEEE arithmetic is the same lane by lane, and no operation is fused), so a packet gives
-// the same bits as two scalar updates. A packet with one contact duplicates it into its second
-// lane: both lanes then read the same values, compute the same results and store them on the
-// same bodies, which is harmless; only lane 0 is read back.
+// the same bits as W scalar updates, for either width. A packet with fewer contacts repeats its
+// first contact in the remaining lanes: those lanes read the same values, compute the same
+// results and store them on the same bodies, which is harmless; only the first is read back.
 #pragma once
 
 #include <cstddef>
@@ -16,21 +17,23 @@
 
 namespace unjam {
 
-struct alignas(16) ContactPacket {
-  double nx[2], ny[2];              // normal a → b
-  double ra[2], rb[2];              // lever arms [m]
-  double ca[2], cb[2];              // r/I [1/(kg m)]
-  double gap_term[2];               // max(0, g_m/h) [m/s]
-  double mu[2];                     // Coulomb coefficient
-  double inv_w_nn[2], inv_w_tt[2];  // 1/W_nn, 1/W_tt [kg/m]
-  double rn[2], rt[2];              // impulses [N s/m]
-  std::int32_t a[2], b[2];          // bodies
-  ContactStatus status[2];
+template <int W>
+struct alignas(8 * W) ContactPacket {
+  double nx[W], ny[W];              // normal a → b
+  double ra[W], rb[W];              // lever arms [m]
+  double ca[W], cb[W];              // r/I [1/(kg m)]
+  double gap_term[W];               // max(0, g_m/h) [m/s]
+  double mu[W];                     // Coulomb coefficient
+  double inv_w_nn[W], inv_w_tt[W];  // 1/W_nn, 1/W_tt [kg/m]
+  double rn[W], rt[W];              // impulses [N s/m]
+  std::int32_t a[W], b[W];          // bodies
+  ContactStatus status[W];
   bool wall;  // wall contacts: body a immovable, never written
 };
 
-// Copies contact c into lane l (0 or 1) of p; gap_term = max(0, g_m/h).
-inline void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term, bool wall) {
+// Copies contact c into lane l of p; gap_term = max(0, g_m/h).
+template <int W>
+inline void set_lane(ContactPacket<W>& p, int l, const Contact& c, double gap_term, bool wall) {
   p.nx[l] = c.nx;
   p.ny[l] = c.ny;
   p.ra[l] = c.ra;
@@ -49,22 +52,40 @@ inline void set_lane(ContactPacket& p, int l, const Contact& c, double gap_term,
   p.wall = wall;
 }
 
-// Makes lane 1 a copy of lane 0 (a packet holding one contact).
-void duplicate_lane(ContactPacket& p);
+// Repeats lane 0 in lanes used..W−1 (a packet holding `used` contacts).
+template <int W>
+inline void repeat_first_lane(ContactPacket<W>& p, int used) {
+  for (int l = used; l < W; ++l) {
+    for (double* f :
+         {p.nx, p.ny, p.ra, p.rb, p.ca, p.cb, p.gap_term, p.mu, p.inv_w_nn, p.inv_w_tt, p.rn, p.rt})
+      f[l] = f[0];
+    p.a[l] = p.a[0];
+    p.b[l] = p.b[0];
+    p.status[l] = p.status[0];
+  }
+}
+
+// True if this build has the W = 4 kernel and the processor runs it.
+bool wide_packets_available();
 
 // Adds the packets' impulses to the body velocities, v += M⁻¹ H R (the warm start), packet by
 // packet: for each body, the contributions arrive in the order of its contacts in the packets.
-void apply_packet_impulses(const ContactPacket* packets, std::size_t count, BodyVelocity* bodies);
+template <int W>
+void apply_packet_impulses(const ContactPacket<W>* packets, std::size_t count,
+                           BodyVelocity* bodies);
 
 // One Gauss–Seidel sweep over packets[0..count) in order, relaxation ω.
-void sweep_packets(ContactPacket* packets, std::size_t count, BodyVelocity* bodies, double omega);
+template <int W>
+void sweep_packets(ContactPacket<W>* packets, std::size_t count, BodyVelocity* bodies,
+                   double omega);
 
 // The check pass's local problems: for each lane, the current impulses R⁻ and the local solution
-// R⁺ (nothing is updated), written at terms[contact_of[2 × packet + lane]].
+// R⁺ (nothing is updated), written at terms[contact_of[W × packet + lane]].
 struct LocalTerms {
   double rn, rt, rn_local, rt_local;
 };
-void local_terms(const ContactPacket* packets, std::size_t count, const BodyVelocity* bodies,
+template <int W>
+void local_terms(const ContactPacket<W>* packets, std::size_t count, const BodyVelocity* bodies,
                  const std::uint32_t* contact_of, LocalTerms* terms);
 
 }  // namespace unjam

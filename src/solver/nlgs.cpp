@@ -41,7 +41,7 @@ void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uin
 //   Rejected: colouring the contacts into independent sets (changes the Gauss–Seidel order, so
 // the results and the convergence), and a plain visiting-order sweep (each update waits
 // ~40 cycles for the one before on a shared body, and cannot be vectorised).
-void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
+void schedule(const ContactProblem& p, std::int32_t n_disks, int lanes, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
   ws.last.assign(p.bodies.size(), 0);
   ws.key.resize(n);
@@ -56,66 +56,80 @@ void schedule(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws
     max_key = std::max(max_key, ws.key[pos]);
   }
   // Stable counting sort of the visiting positions by key; each key's contacts fill
-  // ⌈count/2⌉ packets.
+  // ⌈count/W⌉ packets.
   ws.start.assign(max_key + 2, 0);
   for (std::uint32_t key : ws.key) ++ws.start[key + 1];
   ws.packet_count = 0;
-  for (std::uint32_t count : ws.start) ws.packet_count += (count + 1) / 2;
+  for (std::uint32_t count : ws.start) ws.packet_count += (count + lanes - 1) / lanes;
   for (std::size_t k = 1; k < ws.start.size(); ++k) ws.start[k] += ws.start[k - 1];
   ws.sorted.resize(n);
   for (std::size_t pos = 0; pos < n; ++pos) ws.sorted[ws.start[ws.key[pos]]++] = pos;
 }
 
-// Copies the contacts into packets in schedule order, two of the same key per packet (a packet
-// left with one contact repeats it in its second lane), with max(0, g_m/h) and the W blocks of
-// the check pass computed once for the solve. The lanes are assigned first, then the contacts
-// are read in their own order, which streams through memory instead of jumping.
+template <int W>
+std::vector<ContactPacket<W>>& packets(SolverWorkspace& ws) {
+  if constexpr (W == 2) {
+    return ws.packets2;
+  } else {
+    return ws.packets4;
+  }
+}
+
+// Copies the contacts into packets in schedule order, W of the same key per packet (a packet
+// left with fewer repeats its first contact in the other lanes), with max(0, g_m/h) and the W
+// blocks of the check pass computed once for the solve. The lanes are assigned first, then the
+// contacts are read in their own order, which streams through memory instead of jumping.
+template <int W>
 void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
-  ws.packets.resize(ws.packet_count);  // every field of a used packet is overwritten
-  ws.contact_of.resize(2 * ws.packet_count);
+  std::vector<ContactPacket<W>>& out = packets<W>(ws);
+  out.resize(ws.packet_count);  // every field of a used packet is overwritten
+  ws.contact_of.resize(W * ws.packet_count);
   ws.position.resize(n);
-  ws.singles.clear();
-  std::uint32_t next = 0;  // next free lane, 2 × packet + lane
+  ws.partial.clear();
+  std::uint32_t next = 0;  // next free lane, W × packet + lane
   std::uint32_t key = 0;
   for (std::uint32_t pos : ws.sorted) {
-    if (next % 2 == 1 && ws.key[pos] != key) {
-      ws.singles.push_back(next / 2);
-      ++next;
+    if (next % W != 0 && ws.key[pos] != key) {
+      ws.partial.push_back(next);
+      next += W - next % W;
     }
     key = ws.key[pos];
     ws.position[ws.order[pos]] = next;
     ws.contact_of[next++] = ws.order[pos];
   }
-  if (next % 2 == 1) ws.singles.push_back(next / 2);
+  if (next % W != 0) ws.partial.push_back(next);
   const double inv_h = 1.0 / p.h;
   ws.w_nn.resize(n);
   ws.w_tt.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Contact& c = p.contacts[k];
-    set_lane(ws.packets[ws.position[k] / 2], ws.position[k] % 2, c, std::max(0.0, c.gap * inv_h),
+    set_lane(out[ws.position[k] / W], ws.position[k] % W, c, std::max(0.0, c.gap * inv_h),
              c.a >= n_disks);
     ws.w_nn[k] = c.w_nn();
     ws.w_tt[k] = c.w_tt();
   }
-  for (std::uint32_t packet : ws.singles) {
-    duplicate_lane(ws.packets[packet]);
-    ws.contact_of[2 * packet + 1] = ws.contact_of[2 * packet];
+  for (std::uint32_t end : ws.partial) {  // the lane after the last used one
+    const std::uint32_t q = end / W, used = end % W;
+    repeat_first_lane(out[q], static_cast<int>(used));
+    for (std::uint32_t l = used; l < W; ++l) ws.contact_of[W * q + l] = ws.contact_of[W * q];
   }
 }
 
 // Writes the impulses and statuses back to the problem's contacts, packet by packet, and counts
 // the statuses (a repeated lane once).
-void unpack(const SolverWorkspace& ws, ContactProblem& p, SolveStats& stats) {
+template <int W>
+void unpack(SolverWorkspace& ws, ContactProblem& p, SolveStats& stats) {
   int counts[3] = {0, 0, 0};
+  const std::vector<ContactPacket<W>>& in = packets<W>(ws);
   for (std::size_t q = 0; q < ws.packet_count; ++q) {
-    const ContactPacket& packet = ws.packets[q];
-    const int lanes = ws.contact_of[2 * q] == ws.contact_of[2 * q + 1] ? 1 : 2;
-    for (int l = 0; l < lanes; ++l) {
-      Contact& c = p.contacts[ws.contact_of[2 * q + l]];
-      c.rn = packet.rn[l];
-      c.rt = packet.rt[l];
-      c.status = packet.status[l];
+    for (std::size_t l = 0; l < W; ++l) {
+      const std::uint32_t k = ws.contact_of[W * q + l];
+      if (l > 0 && k == ws.contact_of[W * q]) break;
+      Contact& c = p.contacts[k];
+      c.rn = in[q].rn[l];
+      c.rt = in[q].rt[l];
+      c.status = in[q].status[l];
       ++counts[static_cast<int>(c.status)];
     }
   }
@@ -188,16 +202,47 @@ class NormSums {
 
 // The check pass: the local solutions on the packets, then the sums in problem order (their
 // rounding depends on the order).
+template <int W>
 ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol) {
   ws.terms.resize(p.contacts.size());
-  local_terms(ws.packets.data(), ws.packet_count, p.bodies.data(), ws.contact_of.data(),
-              ws.terms.data());
+  local_terms<W>(packets<W>(ws).data(), ws.packet_count, p.bodies.data(), ws.contact_of.data(),
+                 ws.terms.data());
   NormSums sums;
   for (std::size_t k = 0; k < p.contacts.size(); ++k) {
     const LocalTerms& t = ws.terms[k];
     sums.add(t.rn, t.rt, t.rn_local, t.rt_local, ws.w_nn[k], ws.w_tt[k]);
   }
   return sums.norms(tol);
+}
+
+// The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
+template <int W>
+void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
+                  SolverWorkspace& ws, SolveStats& stats) {
+  schedule(p, n_disks, W, ws);
+  pack<W>(p, n_disks, ws);
+  ContactPacket<W>* packed = packets<W>(ws).data();
+  // The warm start in packet order adds each body's contributions in the order of its contacts
+  // in the visiting order; without shuffle that is the problem order, as the scalar loop.
+  if (s.shuffle) {
+    apply_warm_start(p);
+  } else {
+    apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
+  }
+  while (stats.sweeps < s.max_sweeps) {
+    const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
+    const auto t0 = Clock::now();
+    for (int k = 0; k < batch; ++k)
+      sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation);
+    stats.sweeps += batch;
+    const auto t1 = Clock::now();
+    stats.norms = check<W>(p, ws, s.tol);
+    ++stats.checks;
+    stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
+    stats.check_seconds += seconds_since(t1);
+    if ((stats.converged = is_converged(stats.norms, s.norm))) break;
+  }
+  unpack<W>(ws, p, stats);
 }
 
 }  // namespace
@@ -246,29 +291,14 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     return stats;
   }
   visiting_order(p.contacts.size(), s, ws.order);
-  schedule(p, n_disks, ws);
-  pack(p, n_disks, ws);
-  // The warm start in packet order adds each body's contributions in the order of its contacts
-  // in the visiting order; without shuffle that is the problem order, as the scalar loop.
-  if (s.shuffle) {
-    apply_warm_start(p);
+  const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
+  if (lanes == 4) {
+    solve_packed<4>(p, s, n_disks, ws, stats);
+  } else if (lanes == 2) {
+    solve_packed<2>(p, s, n_disks, ws, stats);
   } else {
-    apply_packet_impulses(ws.packets.data(), ws.packet_count, p.bodies.data());
+    throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
   }
-  while (stats.sweeps < s.max_sweeps) {
-    const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
-    const auto t0 = Clock::now();
-    for (int k = 0; k < batch; ++k)
-      sweep_packets(ws.packets.data(), ws.packet_count, p.bodies.data(), s.relaxation);
-    stats.sweeps += batch;
-    const auto t1 = Clock::now();
-    stats.norms = check(p, ws, s.tol);
-    ++stats.checks;
-    stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
-    stats.check_seconds += seconds_since(t1);
-    if ((stats.converged = is_converged(stats.norms, s.norm))) break;
-  }
-  unpack(ws, p, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

@@ -46,20 +46,24 @@ struct SolveStats {
 // gives the same bits as one with a used workspace. The members are the internals of nlgs.cpp;
 // callers only keep the object alive.
 struct SolverWorkspace {
-  std::vector<ContactPacket> packets;     // the contacts in schedule order, two by two
-  std::vector<std::uint32_t> position;    // contact k is lane position[k] % 2 of packet
-                                          // position[k] / 2
-  std::vector<std::uint32_t> contact_of;  // inverse: the contact in lane l of packet p is
-                                          // contact_of[2p + l] (a duplicated lane: the same)
-  std::vector<LocalTerms> terms;          // check pass: R⁻ and R⁺ of contact k
-  std::vector<double> w_nn, w_tt;         // W_nn, W_tt of contact k (check pass)
-  std::vector<std::uint32_t> order;       // visiting order of the contacts (shuffle)
-  std::vector<std::uint32_t> key;         // schedule key of the contact visited at each position
-  std::vector<std::uint32_t> start;       // counting-sort buckets of the keys
-  std::vector<std::uint32_t> sorted;      // visiting positions in schedule order
-  std::vector<std::uint32_t> last;        // per body: level of the last contact touching it
-  std::vector<std::uint32_t> singles;     // packets holding one contact
-  std::size_t packet_count = 0;           // packets in use
+  // Packet width: 0 = the widest this processor runs (4 with AVX, else 2); 2 or 4 to force one.
+  // Every width gives the same bits.
+  int lanes = 0;
+  std::vector<ContactPacket<2>> packets2;  // the contacts in schedule order, W = 2 ...
+  std::vector<ContactPacket<4>> packets4;  // ... or W = 4 by packet
+  std::size_t packet_count = 0;            // packets in use
+  std::vector<std::uint32_t> position;     // contact k is lane position[k] % W of packet
+                                           // position[k] / W
+  std::vector<std::uint32_t> contact_of;   // inverse: the contact in lane l of packet q is
+                                           // contact_of[W q + l] (a repeated lane: the first's)
+  std::vector<std::uint32_t> partial;      // packets not full, and how many lanes they use
+  std::vector<LocalTerms> terms;           // check pass: R⁻ and R⁺ of contact k
+  std::vector<double> w_nn, w_tt;          // W_nn, W_tt of contact k (check pass)
+  std::vector<std::uint32_t> order;        // visiting order of the contacts (shuffle)
+  std::vector<std::uint32_t> key;          // schedule key of the contact visited at each position
+  std::vector<std::uint32_t> start;        // counting-sort buckets of the keys
+  std::vector<std::uint32_t> sorted;       // visiting positions in schedule order
+  std::vector<std::uint32_t> last;         // per body: level of the last contact touching it
 };
 
 class SolverNotConverged : public std::runtime_error {

@@ -119,11 +119,27 @@ struct SweepCase {
 };
 
 class SweepMatchesReference : public testing::TestWithParam<SweepCase> {};
+void expect_matches_reference(const SweepCase& sc, int lanes);
 
-// A fixed number of sweeps (the convergence check only reads), from each captured problem.
+// A fixed number of sweeps (the convergence check only reads), from each captured problem, with
+// packets of each width (and the widest available by default).
 TEST_P(SweepMatchesReference, BitForBit) {
   const SweepCase sc = GetParam();
+  for (int lanes : {0, 2, 4}) {
+    if (lanes == 4 && !wide_packets_available()) continue;
+    SCOPED_TRACE(testing::Message() << "lanes " << lanes);
+    expect_matches_reference(sc, lanes);
+    if (HasFailure()) return;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, SweepMatchesReference,
+                         testing::Values(SweepCase{false, 1.0, 7}, SweepCase{true, 1.0, 7},
+                                         SweepCase{false, 0.7, 5}, SweepCase{true, 1.3, 3}));
+
+void expect_matches_reference(const SweepCase& sc, int lanes) {
   SolverWorkspace reused;
+  reused.lanes = lanes;
   for (const ContactProblem& captured : captured_problems()) {
     SolverSettings s;
     s.shuffle = sc.shuffle;
@@ -134,7 +150,9 @@ TEST_P(SweepMatchesReference, BitForBit) {
     s.tol = 1e-300;  // never converged before the cap
     ContactProblem solved = captured, fresh = captured, expected = captured;
     solve_contacts(solved, s, reused);
-    solve_contacts(fresh, s);
+    SolverWorkspace new_workspace;
+    new_workspace.lanes = lanes;
+    solve_contacts(fresh, s, new_workspace);
     reference_warm_start(expected);
     const std::vector<std::uint32_t> order =
         visiting_order(expected.contacts.size(), sc.shuffle, 99);
@@ -144,10 +162,6 @@ TEST_P(SweepMatchesReference, BitForBit) {
     expect_bitwise_equal(fresh, expected);
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Orders, SweepMatchesReference,
-                         testing::Values(SweepCase{false, 1.0, 7}, SweepCase{true, 1.0, 7},
-                                         SweepCase{false, 0.7, 5}, SweepCase{true, 1.3, 3}));
 
 // The solver relies on wall bodies being immovable; a problem that breaks this is refused
 // rather than solved wrongly.

@@ -1,0 +1,277 @@
+// The packet kernels of contact_packet.hpp for a lane count W, written once with the GCC/Clang
+// vector extension. Included by the translation unit of each width (contact_packet.cpp for
+// W = 2, contact_packet_avx.cpp for W = 4, built with -mavx): everything here has internal
+// linkage, so code compiled for AVX is never shared with code that must run without it.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "contact_packet.hpp"
+
+namespace unjam {
+namespace {
+
+template <int W>
+struct Lanes {
+  typedef double d __attribute__((vector_size(8 * W)));        // W doubles
+  typedef std::int64_t m __attribute__((vector_size(8 * W)));  // masks: all ones or zeros
+};
+
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::d load(const double (&x)[W]) {
+  typename Lanes<W>::d v;
+  std::memcpy(&v, x, sizeof v);
+  return v;
+}
+template <int W>
+[[gnu::always_inline]] inline void store(double (&x)[W], typename Lanes<W>::d v) {
+  std::memcpy(x, &v, sizeof v);
+}
+
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::m sign_bits() {
+  return typename Lanes<W>::m{} + static_cast<std::int64_t>(0x8000000000000000ULL);
+}
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::d select(typename Lanes<W>::m m,
+                                                          typename Lanes<W>::d a,
+                                                          typename Lanes<W>::d b) {
+  using M = typename Lanes<W>::m;
+  return (typename Lanes<W>::d)(((M)a & m) | ((M)b & ~m));
+}
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::d abs(typename Lanes<W>::d x) {
+  using M = typename Lanes<W>::m;
+  return (typename Lanes<W>::d)((M)x & ~sign_bits<W>());
+}
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::d copysign(typename Lanes<W>::d magnitude,
+                                                            typename Lanes<W>::d sign) {
+  using M = typename Lanes<W>::m;
+  return (typename Lanes<W>::d)(((M)magnitude & ~sign_bits<W>()) | ((M)sign & sign_bits<W>()));
+}
+
+// Field f of the W bodies idx[0..W) as a vector, and back.
+template <int W>
+[[gnu::always_inline]] inline typename Lanes<W>::d gather(const BodyVelocity* bodies,
+                                                          const std::int32_t (&idx)[W],
+                                                          double BodyVelocity::*f) {
+  if constexpr (W == 2) {
+    return typename Lanes<W>::d{bodies[idx[0]].*f, bodies[idx[1]].*f};
+  } else {
+    return typename Lanes<W>::d{bodies[idx[0]].*f, bodies[idx[1]].*f, bodies[idx[2]].*f,
+                                bodies[idx[3]].*f};
+  }
+}
+template <int W>
+[[gnu::always_inline]] inline void scatter(BodyVelocity* bodies, const std::int32_t (&idx)[W],
+                                           double BodyVelocity::*f, typename Lanes<W>::d v) {
+  bodies[idx[0]].*f = v[0];
+  bodies[idx[1]].*f = v[1];
+  if constexpr (W == 4) {
+    bodies[idx[2]].*f = v[2];
+    bodies[idx[3]].*f = v[3];
+  }
+}
+
+template <int W>
+struct Velocities {
+  typename Lanes<W>::d vx, vy, w;
+};
+template <int W>
+[[gnu::always_inline]] inline Velocities<W> gather_velocities(const BodyVelocity* bodies,
+                                                              const std::int32_t (&idx)[W]) {
+  return {gather<W>(bodies, idx, &BodyVelocity::vx), gather<W>(bodies, idx, &BodyVelocity::vy),
+          gather<W>(bodies, idx, &BodyVelocity::w)};
+}
+template <int W>
+[[gnu::always_inline]] inline void scatter_velocities(BodyVelocity* bodies,
+                                                      const std::int32_t (&idx)[W],
+                                                      const Velocities<W>& v) {
+  scatter<W>(bodies, idx, &BodyVelocity::vx, v.vx);
+  scatter<W>(bodies, idx, &BodyVelocity::vy, v.vy);
+  scatter<W>(bodies, idx, &BodyVelocity::w, v.w);
+}
+
+// The local problems of a packet (local_update.hpp, lane by lane): the bodies' velocities, the
+// local velocity, the trial impulses and project_coulomb. For a wall contact (kWall) body a is
+// immovable and all zero: its terms are exact zeros (v_b − (+0) = v_b, r_a ω_a = +0), so they
+// are left out, which gives the same bits.
+template <int W>
+struct LaneSolution {
+  Velocities<W> a, b;                       // the bodies' velocities (a: not read for walls)
+  typename Lanes<W>::d rn0, rt0;            // current impulses R⁻
+  typename Lanes<W>::d rn_local, rt_local;  // local solution R⁺
+  typename Lanes<W>::m open, stick;
+};
+
+template <int W, bool kWall>
+[[gnu::always_inline]] inline LaneSolution<W> solve_lanes(const ContactPacket<W>& c,
+                                                          const BodyVelocity* bodies) {
+  using D = typename Lanes<W>::d;
+  LaneSolution<W> s{};
+  s.b = gather_velocities<W>(bodies, c.b);
+  const D nx = load<W>(c.nx), ny = load<W>(c.ny), rb = load<W>(c.rb);
+  D un, ut;
+  if constexpr (kWall) {
+    un = s.b.vx * nx + s.b.vy * ny;
+    ut = s.b.vy * nx - s.b.vx * ny - rb * s.b.w;
+  } else {
+    s.a = gather_velocities<W>(bodies, c.a);
+    const D dvx = s.b.vx - s.a.vx, dvy = s.b.vy - s.a.vy;
+    un = dvx * nx + dvy * ny;
+    ut = dvy * nx - dvx * ny - load<W>(c.ra) * s.a.w - rb * s.b.w;
+  }
+  s.rn0 = load<W>(c.rn);
+  s.rt0 = load<W>(c.rt);
+  const D rn_trial = s.rn0 - (un + load<W>(c.gap_term)) * load<W>(c.inv_w_nn);
+  const D rt_trial = s.rt0 - ut * load<W>(c.inv_w_tt);
+  // project_coulomb (local_law.hpp)
+  s.open = rn_trial <= D{};
+  const D limit = load<W>(c.mu) * rn_trial;
+  s.stick = abs<W>(rt_trial) <= limit;
+  s.rt_local = select<W>(s.open, D{}, select<W>(s.stick, rt_trial, copysign<W>(limit, rt_trial)));
+  s.rn_local = select<W>(s.open, D{}, rn_trial);
+  return s;
+}
+
+// apply_impulse (local_update.hpp) lane by lane, on the velocities a, b gathered from the bodies.
+template <int W, bool kWall>
+[[gnu::always_inline]] inline void push(const ContactPacket<W>& c, typename Lanes<W>::d drn,
+                                        typename Lanes<W>::d drt, Velocities<W>& a,
+                                        Velocities<W>& b, BodyVelocity* bodies) {
+  using D = typename Lanes<W>::d;
+  const D nx = load<W>(c.nx), ny = load<W>(c.ny);
+  const D px = drn * nx - drt * ny, py = drn * ny + drt * nx;
+  const D inv_mb = gather<W>(bodies, c.b, &BodyVelocity::inv_m);
+  b.vx += inv_mb * px;
+  b.vy += inv_mb * py;
+  b.w -= load<W>(c.cb) * drt;
+  scatter_velocities<W>(bodies, c.b, b);
+  if constexpr (!kWall) {
+    const D inv_ma = gather<W>(bodies, c.a, &BodyVelocity::inv_m);
+    a.vx -= inv_ma * px;
+    a.vy -= inv_ma * py;
+    a.w -= load<W>(c.ca) * drt;
+    scatter_velocities<W>(bodies, c.a, a);
+  }
+}
+
+// The relaxation R ← ω R⁺ + (1 − ω) R⁻. At ω = 1 (kPlain) the products by 1 are exact and
+// R_n⁺ + 0 · R_n⁻ = R_n⁺ (R_n⁺ is +0 or positive, R_n⁻ finite), so R_n = R_n⁺ is the same value;
+// R_t⁺ can be −0, where adding 0 · R_t⁻ (= ±0) decides the sign, so that term stays.
+template <int W, bool kPlain>
+[[gnu::always_inline]] inline void relax(const LaneSolution<W>& s, typename Lanes<W>::d omega,
+                                         typename Lanes<W>::d keep, typename Lanes<W>::d& rn,
+                                         typename Lanes<W>::d& rt) {
+  if constexpr (kPlain) {
+    rn = s.rn_local;
+    rt = s.rt_local + keep * s.rt0;
+  } else {
+    rn = omega * s.rn_local + keep * s.rn0;
+    rt = omega * s.rt_local + keep * s.rt0;
+  }
+}
+
+// One NLGS update of the packet: local solution, relaxation, velocities.
+template <int W, bool kWall, bool kPlain>
+[[gnu::always_inline]] inline void update(ContactPacket<W>& c, BodyVelocity* bodies,
+                                          typename Lanes<W>::d omega, typename Lanes<W>::d keep) {
+  using M = typename Lanes<W>::m;
+  LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies);
+  typename Lanes<W>::d rn, rt;
+  relax<W, kPlain>(s, omega, keep, rn, rt);
+  push<W, kWall>(c, rn - s.rn0, rt - s.rt0, s.a, s.b, bodies);
+  store<W>(c.rn, rn);
+  store<W>(c.rt, rt);
+  // open → 0, stick → 1, slide → 2 (ContactStatus); a true mask lane is −1.
+  const M status = (M{} + 2 + s.stick) & ~s.open;
+  for (int l = 0; l < W; ++l) c.status[l] = static_cast<ContactStatus>(status[l]);
+}
+
+template <int W, bool kWall>
+[[gnu::always_inline]] inline void apply_impulses(const ContactPacket<W>& c, BodyVelocity* bodies) {
+  Velocities<W> b = gather_velocities<W>(bodies, c.b), a{};
+  if constexpr (!kWall) a = gather_velocities<W>(bodies, c.a);
+  push<W, kWall>(c, load<W>(c.rn), load<W>(c.rt), a, b, bodies);
+}
+
+template <int W, bool kWall>
+[[gnu::always_inline]] inline void write_terms(const ContactPacket<W>& c,
+                                               const BodyVelocity* bodies,
+                                               const std::uint32_t* contact_of, LocalTerms* terms) {
+  const LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies);
+  for (int l = 0; l < W; ++l)
+    terms[contact_of[l]] = {s.rn0[l], s.rt0[l], s.rn_local[l], s.rt_local[l]};
+}
+
+// Calls f<true>(k) on wall packets and f<false>(k) on the others, in order.
+template <int W, class F>
+[[gnu::always_inline]] inline void for_each_packet(std::size_t count,
+                                                   const ContactPacket<W>* packets, F&& f) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (packets[k].wall) {
+      f.template operator()<true>(k);
+    } else {
+      f.template operator()<false>(k);
+    }
+  }
+}
+
+template <int W>
+[[gnu::always_inline]] inline void apply_packet_impulses_impl(const ContactPacket<W>* packets,
+                                                              std::size_t count,
+                                                              BodyVelocity* bodies) {
+  for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+    apply_impulses<W, kWall>(packets[k], bodies);
+  });
+}
+
+template <int W>
+[[gnu::always_inline]] inline void sweep_packets_impl(ContactPacket<W>* packets, std::size_t count,
+                                                      BodyVelocity* bodies, double omega) {
+  using D = typename Lanes<W>::d;
+  const D w = D{} + omega, keep = D{} + (1.0 - omega);
+  if (omega == 1.0) {
+    for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+      update<W, kWall, true>(packets[k], bodies, w, keep);
+    });
+  } else {
+    for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+      update<W, kWall, false>(packets[k], bodies, w, keep);
+    });
+  }
+}
+
+template <int W>
+[[gnu::always_inline]] inline void local_terms_impl(const ContactPacket<W>* packets,
+                                                    std::size_t count, const BodyVelocity* bodies,
+                                                    const std::uint32_t* contact_of,
+                                                    LocalTerms* terms) {
+  for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+    write_terms<W, kWall>(packets[k], bodies, contact_of + W * k, terms);
+  });
+}
+
+}  // namespace
+}  // namespace unjam
+
+// The three entry points of contact_packet.hpp for width W, defined in the including file.
+#define UNJAM_DEFINE_PACKET_KERNELS(W)                                                        \
+  template <>                                                                                 \
+  void apply_packet_impulses<W>(const ContactPacket<W>* packets, std::size_t count,           \
+                                BodyVelocity* bodies) {                                       \
+    apply_packet_impulses_impl<W>(packets, count, bodies);                                    \
+  }                                                                                           \
+  template <>                                                                                 \
+  void sweep_packets<W>(ContactPacket<W> * packets, std::size_t count, BodyVelocity * bodies, \
+                        double omega) {                                                       \
+    sweep_packets_impl<W>(packets, count, bodies, omega);                                     \
+  }                                                                                           \
+  template <>                                                                                 \
+  void local_terms<W>(const ContactPacket<W>* packets, std::size_t count,                     \
+                      const BodyVelocity* bodies, const std::uint32_t* contact_of,            \
+                      LocalTerms* terms) {                                                    \
+    local_terms_impl<W>(packets, count, bodies, contact_of, terms);                           \
+  }
