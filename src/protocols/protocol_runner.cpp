@@ -1,5 +1,6 @@
 #include "protocol_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "energy.hpp"
@@ -138,16 +139,20 @@ void ProtocolRunner::watch_avalanche(const World& world, double ek) {
   }
 }
 
+// The median, not the mean of SPEC §4: one grain rolling down the free surface to the wall moves
+// the mean by L / (bins) ≈ d̄ on its own (seen on 4000-disk piles at 15°, far from the
+// avalanche); the median moves only when most of the surface does.
 bool ProtocolRunner::surface_moved(const World& world) const {
   const std::size_t n = state_.surface_disks.size();
   if (n == 0) return false;
-  double sum = 0.0;
+  std::vector<double> moved(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t i = state_.surface_disks[k];
-    sum += std::hypot(world.disks.x[i] - state_.surface_x0[k],
-                      world.disks.y[i] - state_.surface_y0[k]);
+    moved[k] = std::hypot(world.disks.x[i] - state_.surface_x0[k],
+                          world.disks.y[i] - state_.surface_y0[k]);
   }
-  return sum / n > detector_.avalanche_displacement * world.disks.mean_diameter();
+  std::nth_element(moved.begin(), moved.begin() + n / 2, moved.end());
+  return moved[n / 2] > detector_.avalanche_displacement * world.disks.mean_diameter();
 }
 
 }  // namespace unjam
