@@ -14,6 +14,9 @@ namespace unjam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Two doubles divided at once (GCC/Clang vector extension): the same IEEE quotients as two
+// scalar divisions.
+using v2d = double __attribute__((vector_size(16)));
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -106,8 +109,9 @@ void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
     const Contact& c = p.contacts[k];
     set_lane(out[ws.position[k] / W], ws.position[k] % W, c, std::max(0.0, c.gap * inv_h),
              c.a >= n_disks);
-    ws.w_nn[k] = c.w_nn();
-    ws.w_tt[k] = c.w_tt();
+    const v2d w = v2d{1.0, 1.0} / v2d{c.inv_w_nn, c.inv_w_tt};  // c.w_nn(), c.w_tt() at once
+    ws.w_nn[k] = w[0];
+    ws.w_tt[k] = w[1];
   }
   for (std::uint32_t end : ws.partial) {  // the lane after the last used one
     const std::uint32_t q = end / W, used = end % W;
