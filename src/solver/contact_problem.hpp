@@ -9,7 +9,8 @@
 
 namespace unjam {
 
-// The hot body data of the sweep: velocity and inverse mass (walls: all zero).
+// The hot body data of the sweep: velocity and inverse mass. The last kWallCount bodies are the
+// walls, immovable: all fields +0 (solve_contacts refuses anything else).
 struct BodyVelocity {
   double vx = 0, vy = 0, w = 0;  // [m/s], [rad/s]
   double inv_m = 0;              // [1/kg] per unit thickness

@@ -1,5 +1,11 @@
 // Non-linear Gauss–Seidel (SPEC §2.4): sweeps over the contacts in a fixed order, each contact
 // solved exactly by the local law with all others frozen, until LMGC90's norms say converged.
+//
+// How it runs fast without changing the method: each sweep visits the contacts in an order
+// that differs from the visiting order only between contacts sharing no body (nlgs.cpp,
+// schedule), which changes no bit, and solves independent contacts W at a time in vector lanes
+// (contact_packet.hpp). The result is bit for bit that of the plain sequential sweep
+// (tests/solver/sweep_test.cpp).
 #pragma once
 
 #include <cstdint>
