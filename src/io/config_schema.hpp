@@ -140,7 +140,9 @@ void visit_measure_fields(RunConfig& c, V& v) {
   v.table("detector", "avalanche and rest thresholds; energies per grain in units of m g d (mean)");
   v.field("avalanche_energy", d.avalanche_energy, positive, "onset: E_k above this and rising [-]");
   v.field("avalanche_displacement", d.avalanche_displacement, positive,
-          "or median surface-grain displacement above this [mean diameters]");
+          "or median surface-grain displacement above this [mean diameters] ...");
+  v.field("avalanche_window", d.avalanche_window, at_least_one,
+          "... within this many steps (the surface creeps d over a slow loading)");
   v.field("rest_energy", d.rest_energy, positive, "rest after an avalanche: E_k below this [-]");
   v.field("settle_energy", d.settle_energy, positive, "rest of a deposition: E_k below this [-]");
   v.field("settle_steps", d.settle_steps, at_least_one, "... for this many consecutive steps");

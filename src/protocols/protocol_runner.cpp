@@ -73,6 +73,12 @@ void ProtocolRunner::begin_segment(const World& world) {
     if (state_.last_direction != 0 && direction != state_.last_direction) ++state_.reversals;
     state_.last_direction = direction;
   }
+  mark_surface(world);
+}
+}
+
+// The surface grains and their positions: the reference of the displacement criterion.
+void ProtocolRunner::mark_surface(const World& world) {
   const FreeSurface surface = free_surface(world.disks, world.box, measure_);
   state_.surface_disks.clear();
   state_.surface_x0.clear();
@@ -121,10 +127,13 @@ double ProtocolRunner::next_angle(const Segment& seg, const World& world) const 
   return world.tilt_deg;
 }
 
-// Onset (SPEC §4): E_k above the threshold and still rising, or the surface grains moved by more
-// than avalanche_displacement·d̄ on average since the segment began. Rest: E_k below rest_energy.
+// Onset (SPEC §4): E_k above the threshold and still rising, or the median surface grain moved
+// by more than avalanche_displacement·d̄ within avalanche_window steps (SPEC: since the segment
+// began; but over a slow loading to 15° the whole surface creeps by more than d̄, so the
+// reference positions are renewed every window). Rest: E_k below rest_energy.
 void ProtocolRunner::watch_avalanche(const World& world, double ek) {
   if (!state_.avalanching) {
+    if (state_.segment_step % detector_.avalanche_window == 0) mark_surface(world);
     const bool energetic = ek > detector_.avalanche_energy && ek > state_.ek_previous;
     if (energetic || surface_moved(world)) {
       state_.avalanching = true;

@@ -27,7 +27,7 @@ struct ProtocolState {
   double theta_a = std::numeric_limits<double>::quiet_NaN();  // avalanche angle [°]
   double theta_r = std::numeric_limits<double>::quiet_NaN();  // repose angle [°]
   std::int64_t onset_step = -1;                               // world step of the avalanche onset
-  std::vector<std::int32_t> surface_disks;  // surface grains at the start of the segment
+  std::vector<std::int32_t> surface_disks;  // surface grains at the start of the window
   std::vector<double> surface_x0, surface_y0;
   bool done = false;
 };
@@ -55,6 +55,7 @@ class ProtocolRunner {
 
  private:
   void begin_segment(const World& world);
+  void mark_surface(const World& world);
   void end_segment();
   bool segment_over(const Segment& seg, const World& world) const;
   double next_angle(const Segment& seg, const World& world) const;

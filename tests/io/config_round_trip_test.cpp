@@ -65,6 +65,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   expect_same_segments(pa.segments, pb.segments);
   EXPECT_EQ(a.detector.avalanche_energy, b.detector.avalanche_energy);
   EXPECT_EQ(a.detector.avalanche_displacement, b.detector.avalanche_displacement);
+  EXPECT_EQ(a.detector.avalanche_window, b.detector.avalanche_window);
   EXPECT_EQ(a.detector.rest_energy, b.detector.rest_energy);
   EXPECT_EQ(a.detector.settle_energy, b.detector.settle_energy);
   EXPECT_EQ(a.detector.settle_steps, b.detector.settle_steps);
@@ -100,9 +101,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 5 + measure 6
+  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 6 + measure 6
   // + output 6 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 49);
+  EXPECT_EQ(keys, 50);
 }
 
 // The alert distance is derived: 0.1 × r_min = 0.1 × 1 mm. One rounded product: 1 ulp.

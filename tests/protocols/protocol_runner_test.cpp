@@ -133,3 +133,38 @@ TEST(ProtocolRunner, AvalancheOnsetAndRestFromTheEnergy) {
 
 }  // namespace
 }  // namespace unjam
+
+namespace unjam {
+namespace {
+
+// The displacement criterion: the median surface grain moving more than d̄ within a window of
+// avalanche_window steps is an onset; the same distance crept over many windows is not.
+TEST(ProtocolRunner, SurfaceDisplacementWithinAWindowIsAnOnsetCreepIsNot) {
+  auto run = [](double step_per_step) {
+    World w;
+    const double r = 0.00125, d = 2 * r;
+    w.box.length = 40 * d;
+    for (int k = 0; k < 40; ++k) w.disks.add({(k + 0.5) * d, r}, r, 2600);
+    ProtocolSettings p;
+    p.preset = "tilt";
+    p.rate_deg_per_step = 0.01;
+    DetectorSettings det;
+    det.avalanche_window = 100;
+    MeasureSettings m;
+    m.surface_wall_margin = 1;
+    ProtocolRunner runner(build_segments(p), det, m);
+    for (int s = 0; s < 1000 && runner.prepare_step(w); ++s) {
+      for (auto& x : w.disks.x) x += step_per_step * d;  // the whole layer translates downhill
+      runner.after_step(w);
+      if (runner.state().avalanching) return s;
+    }
+    return -1;
+  };
+  // 0.005 d per step: 0.5 d per window, 5 d in all, never d within one window.
+  EXPECT_EQ(run(0.005), -1);
+  // 0.02 d per step: d̄ is passed within the first window, after 51 steps (> 1 d strictly).
+  EXPECT_EQ(run(0.02), 50);
+}
+
+}  // namespace
+}  // namespace unjam
