@@ -75,7 +75,6 @@ void ProtocolRunner::begin_segment(const World& world) {
   }
   mark_surface(world);
 }
-}
 
 // The surface grains and their positions: the reference of the displacement criterion.
 void ProtocolRunner::mark_surface(const World& world) {
