@@ -189,7 +189,7 @@ RunConfig awkward_config() {
                          {SegmentKind::hold, 0.0, 0.0, 9000000000},
                          {SegmentKind::avalanche, 0.0, 2e-3, 0},
                          {SegmentKind::settle, 0.0, 0.0, 123}};
-  c.detector = {0.02, 1.5, 3e-7, 1.7976931348623157e-300, 1};
+  c.detector = {0.02, 1.5, 777, 3e-7, 1.7976931348623157e-300, 1};
   c.measure = {0.07999999999999999, CorrelationMethod::clusters, 2.5, 0.75, 3.25, 0.0};
   c.output = {1, {-89.99999999999999, 0.0, 1e-7, 45.5}, 1000, false, 0.5, 1e300};
   resolve_alert(c, c.pile.d_min / 2);

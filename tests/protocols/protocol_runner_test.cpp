@@ -162,8 +162,9 @@ TEST(ProtocolRunner, SurfaceDisplacementWithinAWindowIsAnOnsetCreepIsNot) {
   };
   // 0.005 d per step: 0.5 d per window, 5 d in all, never d within one window.
   EXPECT_EQ(run(0.005), -1);
-  // 0.02 d per step: d̄ is passed within the first window, after 51 steps (> 1 d strictly).
-  EXPECT_EQ(run(0.02), 50);
+  // 0.02 d per step: d̄ is passed within the first window, at the 50th or 51st step (the sum of
+  // 50 increments of 0.02 d lands within rounding of d).
+  EXPECT_NEAR(run(0.02), 49.5, 0.5);
 }
 
 }  // namespace
