@@ -72,23 +72,24 @@ class Resume(unittest.TestCase):
         self.assertGreater(kills, 0, "the run ended before any kill: make it longer")
         self.assert_same_as_reference(run)
 
-    def test_sigterm_checkpoints_and_exits_resumable(self):
-        run = pathlib.Path(self.tmp.name) / "terminated"
+    def terminate_mid_run(self, name):
+        """Starts the run `name` and stops it with SIGTERM after its second checkpoint."""
+        run = pathlib.Path(self.tmp.name) / name
         proc = start("run", self.config, "-o", run)
         wait_for_two_checkpoints(proc, run)
         proc.send_signal(signal.SIGTERM)
         self.assertEqual(proc.wait(), RESUMABLE)
+        return run
+
+    def test_sigterm_checkpoints_and_exits_resumable(self):
+        run = self.terminate_mid_run("terminated")
         self.assertFalse((run / "summary.json").exists())
         self.assertTrue(list((run / "checkpoint").glob("checkpoint.*")))
         unjam("resume", run, "-q")
         self.assert_same_as_reference(run)
 
     def test_truncated_newest_checkpoint_falls_back_to_the_older(self):
-        run = pathlib.Path(self.tmp.name) / "truncated"
-        proc = start("run", self.config, "-o", run)
-        wait_for_two_checkpoints(proc, run)
-        proc.send_signal(signal.SIGTERM)
-        self.assertEqual(proc.wait(), RESUMABLE)
+        run = self.terminate_mid_run("truncated")
         files = list((run / "checkpoint").glob("checkpoint.*"))
         self.assertEqual(len(files), 2, "two generations expected")
         # The newest is the one with the larger sequence number (bytes 16..23, little-endian).
