@@ -37,10 +37,10 @@ void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uin
 // contact the level 1 + max(level of the last earlier contact on body a, on body b) (walls,
 // never written, do not count): contacts sharing a body get increasing levels, contacts of one
 // level share no body. Visiting by (level, visiting position) is then the same Gauss–Seidel
-// sweep, bit for bit, and consecutive contacts of a level are independent: they are solved two
-// at a time in the lanes of a vector (contact_packet.hpp), and the processor overlaps the
-// packets instead of waiting for each velocity update to reach the next contact. Within a level
-// the disk–disk contacts come first, then the wall contacts, each kind in its own packets.
+// sweep, bit for bit, and consecutive contacts of a level are independent: they are solved W at
+// a time in the lanes of a vector (contact_packet.hpp), and the processor overlaps the packets
+// instead of waiting for each velocity update to reach the next contact. Within a level the
+// disk–disk contacts come first, then the wall contacts, each kind in its own packets.
 //   Rejected: colouring the contacts into independent sets (changes the Gauss–Seidel order, so
 // the results and the convergence), and a plain visiting-order sweep (each update waits
 // ~40 cycles for the one before on a shared body, and cannot be vectorised).
