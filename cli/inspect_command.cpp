@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "run_config.hpp"
 #include "run_paths.hpp"
@@ -13,10 +14,8 @@ namespace unjam::cli {
 namespace {
 
 std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const std::vector<std::uint8_t> bytes = read_file_bytes(p);
+  return std::string(bytes.begin(), bytes.end());
 }
 
 // The last data row of series.csv, as "column = value" lines for a few key columns.

@@ -7,9 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "atomic_file.hpp"
@@ -45,10 +43,8 @@ void check_protocol_names(const std::string& file, const toml::array& list, Ense
 }
 
 std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const std::vector<std::uint8_t> bytes = read_file_bytes(p);
+  return std::string(bytes.begin(), bytes.end());
 }
 
 // Runs `unjam resume DIR -q` as a child process and waits for it; returns its exit status.
@@ -66,16 +62,13 @@ int run_child(const std::filesystem::path& program, const std::filesystem::path&
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-bool run_complete(const std::filesystem::path& dir) {
-  return read_text(dir / "summary.json").find("\"status\": \"complete\"") != std::string::npos;
-}
 
 // One run of a chain: skipped when complete, created when new, then executed (or resumed).
 // Returns false when it was interrupted or failed, which ends the chain.
 bool execute_member(const EnsembleRun& run, const std::filesystem::path& root,
                     const EnsembleOptions& o, EnsembleOutcome& outcome, std::mutex& mutex) {
   const std::filesystem::path dir = root / run.dir;
-  if (run_complete(dir)) {
+  if (run_is_complete(dir)) {
     std::lock_guard lock(mutex);
     ++outcome.skipped;
     return true;

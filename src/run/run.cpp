@@ -4,7 +4,6 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <fstream>
 
 #include "atomic_file.hpp"
 #include "run_files.hpp"
@@ -28,13 +27,16 @@ std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
   return log;
 }
 
-bool summary_says_complete(const RunPaths& paths) {
-  std::ifstream in(paths.summary());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("\"status\": \"complete\"") != std::string::npos;
-}
 
 }  // namespace
+
+bool run_is_complete(const std::filesystem::path& dir) {
+  const std::filesystem::path summary = RunPaths(dir).summary();
+  if (!std::filesystem::exists(summary)) return false;
+  const std::vector<std::uint8_t> bytes = read_file_bytes(summary);
+  return std::string(bytes.begin(), bytes.end()).find("\"status\": \"complete\"") !=
+         std::string::npos;
+}
 
 void create_run(const RunConfig& config, const std::filesystem::path& dir,
                 const RunOptions& options) {
@@ -58,7 +60,7 @@ RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& optio
   const RunPaths paths(dir);
   if (!std::filesystem::exists(paths.config()))
     throw IoError("not a run directory (no config.toml): " + dir.string());
-  if (summary_says_complete(paths)) return {RunStatus::already_complete};
+  if (run_is_complete(dir)) return {RunStatus::already_complete};
   remove_stale_temporaries(dir);
   RunLoop loop(load_config(paths.config()), paths, options, run_logger(paths, options.quiet));
   loop.start();

@@ -34,6 +34,9 @@ struct RunOptions {
 void create_run(const RunConfig& config, const std::filesystem::path& dir,
                 const RunOptions& options);
 
+// True when the run in `dir` has finished (its summary says complete).
+bool run_is_complete(const std::filesystem::path& dir);
+
 // Runs (or resumes) the run in `dir` to its end or to an interrupt (SIGINT/SIGTERM).
 RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& options);
 

@@ -6,12 +6,10 @@
 #include <cmath>
 
 #include "checkpoint.hpp"
-#include "energy.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "run_files.hpp"
 #include "snapshot_hdf5.hpp"
-#include "surface.hpp"
 
 namespace unjam {
 namespace {
