@@ -143,6 +143,8 @@ void visit_measure_fields(RunConfig& c, V& v) {
           "or median surface-grain displacement above this [mean diameters] ...");
   v.field("avalanche_window", d.avalanche_window, at_least_one,
           "... within this many steps (the surface creeps d over a slow loading)");
+  v.field("avalanche_min_drop", d.avalanche_min_drop, non_negative,
+          "slope drop onset -> rest below which an event is a rearrangement [deg]");
   v.field("rest_energy", d.rest_energy, positive, "rest after an avalanche: E_k below this [-]");
   v.field("settle_energy", d.settle_energy, positive, "rest of a deposition: E_k below this [-]");
   v.field("settle_steps", d.settle_steps, at_least_one, "... for this many consecutive steps");

@@ -129,8 +129,12 @@ double ProtocolRunner::next_angle(const Segment& seg, const World& world) const 
 // Onset (SPEC §4): E_k above the threshold and still rising, or the median surface grain moved
 // by more than avalanche_displacement·d̄ within avalanche_window steps (SPEC: since the segment
 // began; but over a slow loading to 15° the whole surface creeps by more than d̄, so the
-// reference positions are renewed every window). Rest: E_k below rest_energy.
+// reference positions are renewed every window). Rest: E_k below rest_energy; θ_r is the slope
+// then. An event that lowers the slope by less than avalanche_min_drop is a rearrangement, not
+// the avalanche: the rotation goes on from where it stopped (4000-disk piles have surface flows
+// of 0.2–0.3° before the avalanche proper).
 void ProtocolRunner::watch_avalanche(const World& world, double ek) {
+  const double slope = world.tilt_deg - free_surface(world.disks, world.box, measure_).slope_deg;
   if (!state_.avalanching) {
     if (state_.segment_step % detector_.avalanche_window == 0) mark_surface(world);
     const bool energetic = ek > detector_.avalanche_energy && ek > state_.ek_previous;
@@ -138,13 +142,23 @@ void ProtocolRunner::watch_avalanche(const World& world, double ek) {
       state_.avalanching = true;
       state_.theta_a = world.tilt_deg;
       state_.onset_step = world.step;
+      state_.onset_slope = slope;
     }
     return;
   }
-  if (ek < detector_.rest_energy) {
+  if (ek >= detector_.rest_energy) return;
+  if (state_.onset_slope - slope >= detector_.avalanche_min_drop) {
     state_.at_rest = true;
-    state_.theta_r = world.tilt_deg - free_surface(world.disks, world.box, measure_).slope_deg;
+    state_.theta_r = slope;
+    return;
   }
+  // A rearrangement: resume the rotation at the current angle.
+  ++state_.rearrangements;
+  state_.avalanching = false;
+  state_.segment_step = 0;
+  state_.segment_start_deg = world.tilt_deg;
+  state_.theta_a = std::numeric_limits<double>::quiet_NaN();
+  mark_surface(world);
 }
 
 // The median, not the mean of SPEC §4: one grain rolling down the free surface to the wall moves

@@ -27,6 +27,8 @@ struct ProtocolState {
   double theta_a = std::numeric_limits<double>::quiet_NaN();  // avalanche angle [°]
   double theta_r = std::numeric_limits<double>::quiet_NaN();  // repose angle [°]
   std::int64_t onset_step = -1;                               // world step of the avalanche onset
+  double onset_slope = 0.0;         // pile slope θ at the onset [°]
+  int rearrangements = 0;           // events with a slope drop below avalanche_min_drop
   std::vector<std::int32_t> surface_disks;  // surface grains at the start of the window
   std::vector<double> surface_x0, surface_y0;
   bool done = false;

@@ -88,6 +88,7 @@ void write_summary(const RunPaths& paths, const RunConfig& config, const World& 
   j += fmt::format("  \"disks\": {},\n", world.disks.size());
   j += fmt::format("  \"theta_a\": {},\n", json_number(protocol.theta_a));
   j += fmt::format("  \"theta_r\": {},\n", json_number(protocol.theta_r));
+  j += fmt::format("  \"rearrangements\": {},\n", protocol.rearrangements);
   j += fmt::format("  \"solid_fraction\": {},\n", json_number(pile.solid_fraction));
   j += fmt::format("  \"coordination\": {},\n", json_number(pile.coordination));
   j += fmt::format("  \"thickness\": {},\n", json_number(pile.thickness));

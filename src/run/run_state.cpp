@@ -20,6 +20,8 @@ void put_protocol(ByteWriter& w, const ProtocolState& p) {
   w.put(p.theta_a);
   w.put(p.theta_r);
   w.put(p.onset_step);
+  w.put(p.onset_slope);
+  w.put(p.rearrangements);
   w.put_vector(p.surface_disks);
   w.put_vector(p.surface_x0);
   w.put_vector(p.surface_y0);
@@ -41,6 +43,8 @@ ProtocolState get_protocol(ByteReader& r) {
   p.theta_a = r.get<double>();
   p.theta_r = r.get<double>();
   p.onset_step = r.get<std::int64_t>();
+  p.onset_slope = r.get<double>();
+  p.rearrangements = r.get<int>();
   p.surface_disks = r.get_vector<std::int32_t>();
   p.surface_x0 = r.get_vector<double>();
   p.surface_y0 = r.get_vector<double>();

@@ -66,6 +66,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.detector.avalanche_energy, b.detector.avalanche_energy);
   EXPECT_EQ(a.detector.avalanche_displacement, b.detector.avalanche_displacement);
   EXPECT_EQ(a.detector.avalanche_window, b.detector.avalanche_window);
+  EXPECT_EQ(a.detector.avalanche_min_drop, b.detector.avalanche_min_drop);
   EXPECT_EQ(a.detector.rest_energy, b.detector.rest_energy);
   EXPECT_EQ(a.detector.settle_energy, b.detector.settle_energy);
   EXPECT_EQ(a.detector.settle_steps, b.detector.settle_steps);
@@ -101,9 +102,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 6 + measure 6
+  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 7 + measure 6
   // + output 6 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 50);
+  EXPECT_EQ(keys, 51);
 }
 
 // The alert distance is derived: 0.1 × r_min = 0.1 × 1 mm. One rounded product: 1 ulp.
@@ -189,7 +190,7 @@ RunConfig awkward_config() {
                          {SegmentKind::hold, 0.0, 0.0, 9000000000},
                          {SegmentKind::avalanche, 0.0, 2e-3, 0},
                          {SegmentKind::settle, 0.0, 0.0, 123}};
-  c.detector = {0.02, 1.5, 777, 3e-7, 1.7976931348623157e-300, 1};
+  c.detector = {0.02, 1.5, 777, 0.25, 3e-7, 1.7976931348623157e-300, 1};
   c.measure = {0.07999999999999999, CorrelationMethod::clusters, 2.5, 0.75, 3.25, 0.0};
   c.output = {1, {-89.99999999999999, 0.0, 1e-7, 45.5}, 1000, false, 0.5, 1e300};
   resolve_alert(c, c.pile.d_min / 2);

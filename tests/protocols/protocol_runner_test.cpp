@@ -110,6 +110,7 @@ TEST(ProtocolRunner, AvalancheOnsetAndRestFromTheEnergy) {
   p.preset = "tilt";
   p.rate_deg_per_step = 0.25;
   DetectorSettings det;
+  det.avalanche_min_drop = 0.0;  // a lone disk's slope never drops: every event counts
   ProtocolRunner runner(build_segments(p), det, {});
   World w = one_disk();
   const double mgd = w.disks.m[0] * w.gravity * 2 * w.disks.r[0];
@@ -165,6 +166,40 @@ TEST(ProtocolRunner, SurfaceDisplacementWithinAWindowIsAnOnsetCreepIsNot) {
   // 0.02 d per step: d̄ is passed within the first window, at the 50th or 51st step (the sum of
   // 50 increments of 0.02 d lands within rounding of d).
   EXPECT_NEAR(run(0.02), 49.5, 0.5);
+}
+
+}  // namespace
+}  // namespace unjam
+
+namespace unjam {
+namespace {
+
+// An event after which the slope has not dropped by avalanche_min_drop is a rearrangement: the
+// rotation resumes from the angle where it stopped, and the search goes on (here to theta_max,
+// since a lone disk's slope never drops).
+TEST(ProtocolRunner, EventWithoutSlopeDropIsARearrangementAndTheRotationResumes) {
+  ProtocolSettings p;
+  p.preset = "tilt";
+  p.rate_deg_per_step = 0.25;
+  p.theta_max = 10.0;
+  DetectorSettings det;  // avalanche_min_drop = 1°
+  ProtocolRunner runner(build_segments(p), det, {});
+  World w = one_disk();
+  const double mgd = w.disks.m[0] * w.gravity * 2 * w.disks.r[0];
+  std::vector<double> angles;
+  int steps = 0;
+  while (runner.prepare_step(w) && ++steps < 200) {
+    angles.push_back(w.tilt_deg);
+    // A burst of kinetic energy for 10 steps once 5° is passed, then quiet.
+    const bool burst = w.tilt_deg >= 5.0 && runner.state().rearrangements == 0 && steps < 31;
+    w.disks.vx[0] = burst ? std::sqrt(2 * 0.5 * mgd / w.disks.m[0]) * steps / 30.0 : 0.0;
+    runner.after_step(w);
+  }
+  EXPECT_EQ(runner.state().rearrangements, 1);
+  EXPECT_TRUE(std::isnan(runner.state().theta_a));
+  // θ_g went 0.25 … 5 (20 steps), held at 5 during the burst, then on from 5 to 10.
+  EXPECT_EQ(angles.back(), 10.0);
+  for (std::size_t k = 1; k < angles.size(); ++k) EXPECT_GE(angles[k], angles[k - 1]);
 }
 
 }  // namespace
