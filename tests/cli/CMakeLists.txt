@@ -6,7 +6,7 @@ foreach(suite test_runs test_resume test_ensembles)
                        ENVIRONMENT "UNJAM=$<TARGET_FILE:unjam>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
-# The paper-size validation: opt-in (scripts/test.sh --long), about 3 minutes.
+# The paper-size validation: opt-in (scripts/test.sh --long), about 5 minutes.
 add_test(NAME cli_test_paper_size COMMAND /usr/bin/python3 -m unittest -v test_paper_size
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli_test_paper_size PROPERTIES LABELS "cli;long" TIMEOUT 1800

@@ -1,6 +1,6 @@
 """Long validation (label `long`, opt-in: scripts/test.sh --long): the paper's pile, 4000 disks
 in a 120 d box (Deboeuf et al. 2005, Sec. II), deposited and tilted to the avalanche at the
-paper's rate. About 3 minutes on one core. Checks invariants at full size and prints our numbers
+paper's rate. About 5 minutes on one core. Checks invariants at full size and prints our numbers
 beside the paper's (C ≈ 0.785, Z ≈ 3.46, thickness ≈ 35 d, θ_r ≈ 15°, θ_a ≈ 21°)."""
 import json
 import pathlib
