@@ -48,6 +48,11 @@ struct Choices {
 inline constexpr NamedValue<ConvergenceNorm> norm_names[] = {{"qm16", ConvergenceNorm::qm16},
                                                              {"quad", ConvergenceNorm::quad},
                                                              {"maxm", ConvergenceNorm::maxm}};
+inline constexpr NamedValue<CheckCadence> cadence_names[] = {{"adaptive", CheckCadence::adaptive},
+                                                            {"fixed", CheckCadence::fixed}};
+inline constexpr NamedValue<SweepOrder> order_names[] = {{"forward", SweepOrder::forward},
+                                                         {"backward", SweepOrder::backward},
+                                                         {"symmetric", SweepOrder::symmetric}};
 inline constexpr NamedValue<CorrelationMethod> correlation_names[] = {
     {"disks", CorrelationMethod::disks},
     {"cells", CorrelationMethod::cells},
@@ -64,6 +69,8 @@ inline constexpr NamedValue<std::string_view> protocol_names[] = {{"tilt", "tilt
                                                                   {"deposit", "deposit"}};
 
 inline constexpr Choices<ConvergenceNorm> norm_choices{"convergence norm", norm_names};
+inline constexpr Choices<CheckCadence> cadence_choices{"check cadence", cadence_names};
+inline constexpr Choices<SweepOrder> order_choices{"sweep order", order_names};
 inline constexpr Choices<CorrelationMethod> correlation_choices{"correlation method",
                                                                 correlation_names};
 inline constexpr Choices<SegmentKind> segment_kind_choices{"segment kind", segment_kind_names};
@@ -101,7 +108,13 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.table("solver", "non-linear Gauss-Seidel and its convergence test (LMGC90 norms)");
   v.choice("norm", s.norm, norm_choices, "convergence criterion: qm16 | quad | maxm");
   v.field("tol", s.tol, positive, "tolerance of the norms [-]");
-  v.field("check_every", s.check_every, at_least_one, "sweeps between two convergence checks");
+  v.choice("cadence", s.cadence, cadence_choices,
+           "when to check: adaptive (after the first sweep, then when the norms' decrease "
+           "predicts convergence) | fixed (every check_every sweeps)");
+  v.field("check_every", s.check_every, at_least_one,
+          "fixed: sweeps between two checks; adaptive: the longest wait is at least this");
+  v.choice("order", s.order, order_choices,
+           "sweep direction: forward | backward | symmetric (forward and backward in turn)");
   v.field("max_sweeps", s.max_sweeps, at_least_one, "sweep cap per step");
   v.field("relaxation", s.relaxation, Limits{0, 2, true, true},
           "relaxation omega, in (0, 2): R <- omega R_local + (1 - omega) R [-]");

@@ -219,6 +219,56 @@ ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol)
   return sums.norms(tol);
 }
 
+// When to run the next check pass. The criterion is evaluated on the impulses a solve returns,
+// by the check pass alone; the cadence only chooses when to look, so it changes how many
+// sweeps a solve does past convergence, never what converged means.
+//   fixed: every check_every sweeps (SPEC §2.4).
+//   adaptive: after the first sweep (a quiet step of a slow loading converges in one), then at
+// the sweep where the decrease of the norms predicts convergence. With η the criterion's worst
+// ratio (converged when η < 1; criterion_ratio) at the last two checks, after s1 < s2 sweeps,
+// the norms fall by ρ = (η2/η1)^(1/(s2 − s1)) per sweep, so η2 ρ^k < 1 after
+// k = ln η2 / ln(1/ρ) sweeps. The wait is kept within [s/16, max(check_every, s/4)] (s the
+// sweeps done): a check costs about one and a half sweeps, so checks stay under a tenth of the
+// work, and the sweeps done past convergence under a quarter. Without a decrease to extrapolate
+// (the second check, or η not falling) the wait doubles.
+//   Rejected: norms accumulated during the updating sweep (LMGC90's way). They measure the change
+// the sweep made, not the residual of the impulses it returns, and summing them in lanes would
+// make the stopping sweep depend on the packet width.
+class CheckSchedule {
+ public:
+  explicit CheckSchedule(const SolverSettings& s) : s_(s) {}
+
+  int first_wait() {
+    return wait_ = s_.cadence == CheckCadence::fixed ? s_.check_every : 1;
+  }
+
+  // The sweeps to do before the next check, after a check that failed with ratio eta after
+  // `sweeps` sweeps.
+  int next_wait(int sweeps, double eta) {
+    if (s_.cadence == CheckCadence::fixed) return s_.check_every;
+    double wait = 2.0 * wait_;
+    if (last_sweeps_ > 0 && eta < last_eta_ && eta > 1.0) {
+      const double fall_per_sweep = std::log(last_eta_ / eta) / (sweeps - last_sweeps_);
+      wait = std::ceil(std::log(eta) / fall_per_sweep);
+    }
+    const double lo = std::max(1, sweeps / 16), hi = std::max(s_.check_every, sweeps / 4);
+    wait_ = static_cast<int>(std::clamp(wait, lo, hi));  // NaN η: the wait doubled above
+    last_sweeps_ = sweeps;
+    last_eta_ = eta;
+    return wait_;
+  }
+
+ private:
+  const SolverSettings& s_;
+  int wait_ = 1;
+  int last_sweeps_ = 0;
+  double last_eta_ = 0.0;
+};
+
+bool backward_sweep(SweepOrder order, int sweep) {
+  return order == SweepOrder::backward || (order == SweepOrder::symmetric && sweep % 2 == 1);
+}
+
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
 void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
@@ -233,18 +283,20 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   } else {
     apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
   }
-  while (stats.sweeps < s.max_sweeps) {
-    const int batch = std::min(s.check_every, s.max_sweeps - stats.sweeps);
+  CheckSchedule cadence(s);
+  for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
+    const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
-    for (int k = 0; k < batch; ++k)
-      sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation);
-    stats.sweeps += batch;
+    for (int k = 0; k < batch; ++k, ++stats.sweeps)
+      sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
+                       backward_sweep(s.order, stats.sweeps));
     const auto t1 = Clock::now();
     stats.norms = check<W>(p, ws, s.tol);
     ++stats.checks;
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
     if ((stats.converged = is_converged(stats.norms, s.norm))) break;
+    wait = cadence.next_wait(stats.sweeps, criterion_ratio(stats.norms, s.norm));
   }
   unpack<W>(ws, p, stats);
 }
@@ -263,6 +315,21 @@ bool is_converged(const ConvergenceNorms& n, ConvergenceNorm criterion) {
       return quad && n.maxm_dv < 16.666 && n.maxm_dvr < 16.666;
   }
   return false;
+}
+
+double criterion_ratio(const ConvergenceNorms& n, ConvergenceNorm criterion) {
+  if (n.active == 0) return 0.0;
+  const double quad = std::max({std::abs(n.mean_dvor), n.quad_dv, n.quad_dvr});
+  const double maxm = std::max(n.maxm_dv, n.maxm_dvr);
+  switch (criterion) {
+    case ConvergenceNorm::quad:
+      return quad;
+    case ConvergenceNorm::maxm:
+      return maxm;
+    case ConvergenceNorm::qm16:
+      return std::max(quad, maxm / 16.666);
+  }
+  return quad;
 }
 
 // With R⁻ the current impulse, R⁺ the local solution, ΔU = W(R⁺ − R⁻) the change of local

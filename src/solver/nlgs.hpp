@@ -20,11 +20,21 @@ namespace unjam {
 
 enum class ConvergenceNorm { quad, maxm, qm16 };
 
+// When the check pass runs (see CheckSchedule in nlgs.cpp): every `check_every` sweeps, or
+// after the first sweep and then when the norms' decrease predicts convergence.
+enum class CheckCadence { fixed, adaptive };
+
+// The direction of each sweep through the visiting order: always forward, always backward, or
+// forward and backward in turn (symmetric Gauss–Seidel).
+enum class SweepOrder { forward, backward, symmetric };
+
 struct SolverSettings {
   ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
   double tol = 1.666e-4;                         // tolerance of the norms [-]
-  int check_every = 10;                          // sweeps between two convergence checks
-  int max_sweeps = 10000;                        // sweep cap per step
+  CheckCadence cadence = CheckCadence::adaptive;  // when to check
+  int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
+  SweepOrder order = SweepOrder::forward;  // direction of the sweeps
+  int max_sweeps = 10000;                  // sweep cap per step
   double relaxation = 1.0;                       // ω: R ← ω R_local + (1 − ω) R
   bool shuffle = false;                          // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;                // seed of that order
@@ -80,6 +90,9 @@ class SolverNotConverged : public std::runtime_error {
 // "quad": |MeanDVoR|, QuadDV, QuadDVR < 1; "maxm": MaxmDV, MaxmDVR < 1; "qm16" (LMGC90's QM/16):
 // the quad norms < 1 and the max norms < 16.666.
 bool is_converged(const ConvergenceNorms& norms, ConvergenceNorm criterion);
+// The criterion's worst norm relative to its bound (16.666 for the max norms of qm16): below 1
+// when converged, up to rounding; 0 without active contacts. Guides the check cadence only.
+double criterion_ratio(const ConvergenceNorms& norms, ConvergenceNorm criterion);
 
 // One check pass: re-solves every contact without updating anything and evaluates the norms.
 ConvergenceNorms convergence_norms(const ContactProblem& problem, double tol);

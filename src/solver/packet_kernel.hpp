@@ -206,11 +206,13 @@ template <int W, bool kWall>
     terms[contact_of[l]] = {s.rn0[l], s.rt0[l], s.rn_local[l], s.rt_local[l]};
 }
 
-// Calls f<true>(k) on wall packets and f<false>(k) on the others, in order.
-template <int W, class F>
+// Calls f<true>(k) on wall packets and f<false>(k) on the others, in order (kBackward: in the
+// reverse order).
+template <int W, class F, bool kBackward = false>
 [[gnu::always_inline]] inline void for_each_packet(std::size_t count,
                                                    const ContactPacket<W>* packets, F&& f) {
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t k = kBackward ? count - 1 - i : i;
     if (packets[k].wall) {
       f.template operator()<true>(k);
     } else {
@@ -228,19 +230,32 @@ template <int W>
   });
 }
 
-template <int W>
-[[gnu::always_inline]] inline void sweep_packets_impl(ContactPacket<W>* packets, std::size_t count,
-                                                      BodyVelocity* bodies, double omega) {
+template <int W, bool kBackward>
+[[gnu::always_inline]] inline void sweep_packets_in(ContactPacket<W>* packets, std::size_t count,
+                                                    BodyVelocity* bodies, double omega) {
   using D = typename Lanes<W>::d;
   const D w = D{} + omega, keep = D{} + (1.0 - omega);
   if (omega == 1.0) {
-    for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+    auto plain = [&]<bool kWall>(std::size_t k) {
       update<W, kWall, true>(packets[k], bodies, w, keep);
-    });
+    };
+    for_each_packet<W, decltype(plain)&, kBackward>(count, packets, plain);
   } else {
-    for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
+    auto relaxed = [&]<bool kWall>(std::size_t k) {
       update<W, kWall, false>(packets[k], bodies, w, keep);
-    });
+    };
+    for_each_packet<W, decltype(relaxed)&, kBackward>(count, packets, relaxed);
+  }
+}
+
+template <int W>
+[[gnu::always_inline]] inline void sweep_packets_impl(ContactPacket<W>* packets, std::size_t count,
+                                                      BodyVelocity* bodies, double omega,
+                                                      bool backward) {
+  if (backward) {
+    sweep_packets_in<W, true>(packets, count, bodies, omega);
+  } else {
+    sweep_packets_in<W, false>(packets, count, bodies, omega);
   }
 }
 
@@ -266,8 +281,8 @@ template <int W>
   }                                                                                           \
   template <>                                                                                 \
   void sweep_packets<W>(ContactPacket<W> * packets, std::size_t count, BodyVelocity * bodies, \
-                        double omega) {                                                       \
-    sweep_packets_impl<W>(packets, count, bodies, omega);                                     \
+                        double omega, bool backward) {                                        \
+    sweep_packets_impl<W>(packets, count, bodies, omega, backward);                           \
   }                                                                                           \
   template <>                                                                                 \
   void local_terms<W>(const ContactPacket<W>* packets, std::size_t count,                     \

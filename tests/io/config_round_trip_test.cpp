@@ -47,7 +47,9 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   const SolverSettings &sa = a.step.solver, &sb = b.step.solver;
   EXPECT_EQ(sa.norm, sb.norm);
   EXPECT_EQ(sa.tol, sb.tol);
+  EXPECT_EQ(sa.cadence, sb.cadence);
   EXPECT_EQ(sa.check_every, sb.check_every);
+  EXPECT_EQ(sa.order, sb.order);
   EXPECT_EQ(sa.max_sweeps, sb.max_sweeps);
   EXPECT_EQ(sa.relaxation, sb.relaxation);
   EXPECT_EQ(sa.shuffle, sb.shuffle);
@@ -181,8 +183,11 @@ RunConfig awkward_config() {
   c.step.theta = 0.5000000000000001;
   c.step.detection.mu_grain = 0.3;
   c.step.detection.mu_wall = 0.0;
-  c.step.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, 7,   70001,
-                   1.9999999999999998,    true,          42u, true};
+  c.step.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, CheckCadence::fixed,
+                   7,                     SweepOrder::symmetric,
+                   70001,                 1.9999999999999998,
+                   true,                  42u,
+                   true};
   c.protocol.preset = "custom";
   c.protocol.rate_deg_per_step = 0.0003;
   c.protocol.segments = {{SegmentKind::settle, 0.0, 0.0, 0},

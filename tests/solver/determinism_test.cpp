@@ -30,16 +30,29 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
   return state_hash(w);
 }
 
-// Regression guard of bit-exactness, not a physical expectation: this value is the hash this
-// code produced when the test was written (x86-64, gcc, -O2 -ffp-contract=off). It changes when
-// anything changes the floating-point operations of a step (their order included). A change
-// that does so on purpose (e.g. a reordered sweep) must update it in the same commit and say
-// why; an unexpected change means results are no longer reproducible across builds.
-constexpr std::uint64_t kGoldenHash = 0x927d48ecc7456096;
+// Regression guard of bit-exactness, not a physical expectation: these values are the hashes
+// this code produced when the test was written (x86-64, gcc, -O2 -ffp-contract=off). They change
+// when anything changes the floating-point operations of a step (their order included). A
+// change that does so on purpose (e.g. a reordered sweep) must update them in the same commit
+// and say why; an unexpected change means results are no longer reproducible across builds.
+//   kGoldenHash: the default settings (adaptive check cadence since it was introduced).
+//   kGoldenHashFixedCadence: a check every 10 sweeps, forward sweeps, the engine's behaviour
+// before the adaptive cadence; its value is the hash of that engine (unchanged since then).
+constexpr std::uint64_t kGoldenHash = 0xee9bf1f67e19b234;
+constexpr std::uint64_t kGoldenHashFixedCadence = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
   const std::uint64_t h = run(initial(), settings(false, 0), kSteps);
   EXPECT_EQ(h, kGoldenHash) << std::hex << "0x" << h;
+}
+
+TEST(Determinism, GoldenHashFixedCadence) {
+  StepSettings s = settings(false, 0);
+  s.solver.cadence = CheckCadence::fixed;
+  s.solver.check_every = 10;
+  s.solver.order = SweepOrder::forward;
+  const std::uint64_t h = run(initial(), s, kSteps);
+  EXPECT_EQ(h, kGoldenHashFixedCadence) << std::hex << "0x" << h;
 }
 
 // The same configuration run twice, by two MoreauJean objects, gives the same bits.

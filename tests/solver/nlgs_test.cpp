@@ -142,6 +142,7 @@ TEST(Nlgs, UnsolvedProblemFailsTheCriterion) {
 TEST(Nlgs, StrictModeThrowsAtTheCap) {
   const Captured& cap = captured();
   SolverSettings s = cap.settings.solver;
+  s.cadence = CheckCadence::fixed;
   s.max_sweeps = 20;
   ContactProblem lenient = cap.problem;
   const SolveStats st = solve_contacts(lenient, s);
@@ -151,6 +152,49 @@ TEST(Nlgs, StrictModeThrowsAtTheCap) {
   s.strict = true;
   ContactProblem strict = cap.problem;
   EXPECT_THROW(solve_contacts(strict, s), SolverNotConverged);
+}
+
+// The adaptive cadence checks the impulses it returns like the fixed one, so it cannot stop
+// before the first sweep at which the criterion holds (found by checking after every sweep);
+// it waits at most max(check_every, s/4) sweeps between checks, so it stops within about a
+// quarter past that sweep, and checks far less often than after every sweep.
+TEST(Nlgs, AdaptiveCadenceStopsSoonAfterTheCriterionHolds) {
+  const Captured& cap = captured();
+  SolverSettings every = cap.settings.solver;
+  every.cadence = CheckCadence::fixed;
+  every.check_every = 1;
+  ContactProblem p = cap.problem;
+  const SolveStats first = solve_contacts(p, every);
+  ASSERT_TRUE(first.converged);
+  SolverSettings adaptive = cap.settings.solver;
+  adaptive.cadence = CheckCadence::adaptive;
+  ContactProblem q = cap.problem;
+  const SolveStats st = solve_contacts(q, adaptive);
+  EXPECT_TRUE(st.converged);
+  EXPECT_GE(st.sweeps, first.sweeps);
+  EXPECT_LE(st.sweeps, first.sweeps + std::max(10, first.sweeps / 4));
+  EXPECT_LT(st.checks, first.checks / 3);
+  EXPECT_TRUE(is_converged(reference_norms(q, adaptive.tol), ConvergenceNorm::qm16));
+}
+
+// A problem warm-started from its own solution (a quiet step of a slow loading) is solved by one
+// sweep and one check with the adaptive cadence, where the fixed cadence spends check_every.
+TEST(Nlgs, ConvergedWarmStartTakesOneSweep) {
+  const Captured& cap = captured();
+  ContactProblem solved = cap.problem;
+  ASSERT_TRUE(solve_contacts(solved, cap.settings.solver).converged);
+  ContactProblem again = cap.problem;  // the free velocities ...
+  again.contacts = solved.contacts;    // ... and the solution as the warm start
+  SolverSettings s = cap.settings.solver;
+  s.cadence = CheckCadence::adaptive;
+  ContactProblem a = again;
+  const SolveStats st = solve_contacts(a, s);
+  EXPECT_TRUE(st.converged);
+  EXPECT_EQ(st.sweeps, 1);
+  EXPECT_EQ(st.checks, 1);
+  s.cadence = CheckCadence::fixed;
+  ContactProblem f = again;
+  EXPECT_EQ(solve_contacts(f, s).sweeps, s.check_every);
 }
 
 // A tighter tolerance is met too, and moves the solution by less than the default tolerance

@@ -116,6 +116,7 @@ struct SweepCase {
   bool shuffle;
   double omega;
   int sweeps;
+  SweepOrder direction = SweepOrder::forward;
 };
 
 class SweepMatchesReference : public testing::TestWithParam<SweepCase> {};
@@ -135,7 +136,10 @@ TEST_P(SweepMatchesReference, BitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Orders, SweepMatchesReference,
                          testing::Values(SweepCase{false, 1.0, 7}, SweepCase{true, 1.0, 7},
-                                         SweepCase{false, 0.7, 5}, SweepCase{true, 1.3, 3}));
+                                         SweepCase{false, 0.7, 5}, SweepCase{true, 1.3, 3},
+                                         SweepCase{false, 1.0, 4, SweepOrder::backward},
+                                         SweepCase{true, 1.0, 5, SweepOrder::symmetric},
+                                         SweepCase{false, 1.2, 6, SweepOrder::symmetric}));
 
 void expect_matches_reference(const SweepCase& sc, int lanes) {
   SolverWorkspace reused;
@@ -146,7 +150,9 @@ void expect_matches_reference(const SweepCase& sc, int lanes) {
     s.shuffle_seed = 99;
     s.relaxation = sc.omega;
     s.max_sweeps = sc.sweeps;
+    s.cadence = CheckCadence::fixed;
     s.check_every = sc.sweeps;
+    s.order = sc.direction;
     s.tol = 1e-300;  // never converged before the cap
     ContactProblem solved = captured, fresh = captured, expected = captured;
     solve_contacts(solved, s, reused);
@@ -156,7 +162,13 @@ void expect_matches_reference(const SweepCase& sc, int lanes) {
     reference_warm_start(expected);
     const std::vector<std::uint32_t> order =
         visiting_order(expected.contacts.size(), sc.shuffle, 99);
-    for (int k = 0; k < sc.sweeps; ++k) reference_sweep(expected, order, sc.omega);
+    const std::vector<std::uint32_t> reversed(order.rbegin(), order.rend());
+    // backward: every sweep in the reverse visiting order; symmetric: forward first, then in turn
+    for (int k = 0; k < sc.sweeps; ++k) {
+      const bool back = sc.direction == SweepOrder::backward ||
+                        (sc.direction == SweepOrder::symmetric && k % 2 == 1);
+      reference_sweep(expected, back ? reversed : order, sc.omega);
+    }
     SCOPED_TRACE(testing::Message() << captured.contacts.size() << " contacts");
     expect_bitwise_equal(solved, expected);
     expect_bitwise_equal(fresh, expected);

@@ -1,0 +1,218 @@
+// hard_problems: the contact problems that make NLGS slow, captured from a real pile, and the
+// solver methods compared on them (see bench/README.md).
+//   hard_problems harvest --pile PILE.h5 --out DIR   tilt a deposited pile 0 → 18° → 16° at
+//       0.001°/step (the θ_rev = 18° reversal), then from 18° up to the avalanche and through its
+//       flow; every step whose solve needs ≥ --min-sweeps sweeps (with the reference settings)
+//       is written to DIR as a contact-problem dump, at most one per --spacing steps.
+//   hard_problems compare DIR...   solves every dump of the directories with each method and
+//       appends one row per (problem, method) to bench/results/<machine>_hard_problems.csv.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench_pile.hpp"
+#include "energy.hpp"
+#include "nlgs.hpp"
+#include "problem_dump.hpp"
+#include "snapshot_hdf5.hpp"
+
+namespace unjam::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// The solver settings of the runs that produced the problems: the paper preset before the
+// adaptive check (a check every 10 sweeps, forward order). Harvesting with them finds the steps
+// that were hard for the engine as it was.
+SolverSettings reference_nlgs() {
+  SolverSettings s;
+  s.cadence = CheckCadence::fixed;
+  s.check_every = 10;
+  s.order = SweepOrder::forward;
+  return s;
+}
+
+struct Harvest {
+  fs::path out;
+  int min_sweeps = 100;
+  int spacing = 25;
+  int saved = 0;
+};
+
+// One phase of the harvest: `steps` steps from θ_g = start at `rate` deg/step (0 holds), ending
+// early when `stop` says so.
+template <class Stop>
+void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, double rate,
+           int steps, Harvest& h, Stop&& stop) {
+  const double start = w.tilt_deg;
+  int last_saved = -h.spacing;
+  long long sweeps = 0;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) {
+    w.tilt_deg = start + rate * (k + 1);
+    mj.capture_next_problem();
+    const StepStats st = mj.step(w, s);
+    sweeps += st.solve.sweeps;
+    if (st.solve.sweeps >= h.min_sweeps && k - last_saved >= h.spacing) {
+      const fs::path file = h.out / fmt::format("{}_{:06d}_{:05d}sw.h5", tag, k, st.solve.sweeps);
+      write_contact_problem(file, *mj.captured_problem());
+      last_saved = k;
+      ++h.saved;
+      fmt::print("  saved {} ({:.3f} deg, {} contacts)\n", file.filename().string(), w.tilt_deg,
+                 st.contacts);
+    }
+    const double ek = kinetic_energy_per_grain(w.disks, w.gravity);
+    if ((k + 1) % 1000 == 0) {
+      const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+      fmt::print("{} step {:6d}  theta {:7.3f}  E_k {:.2e}  sweeps/step {:7.1f}  {:.0f} s\n", tag,
+                 k + 1, w.tilt_deg, ek, sweeps / 1000.0, t);
+      std::fflush(stdout);
+      sweeps = 0;
+    }
+    if (stop(ek)) break;
+  }
+}
+
+int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing) {
+  World w = read_snapshot(pile).world;
+  fs::create_directories(out);
+  StepSettings s = paper_step_settings(2e-3);
+  s.solver = reference_nlgs();
+  Harvest h{out, min_sweeps, spacing};
+  MoreauJean mj;
+  const auto never = [](double) { return false; };
+  phase(w, mj, s, "load", 0.001, 18000, h, never);
+  const World at_18 = w;
+  phase(w, mj, s, "reversal", -0.001, 2000, h, never);
+  w = at_18;
+  bool flowing = false;
+  phase(w, mj, s, "onset", 0.001, 12000, h, [&](double ek) { return flowing = ek > 1e-2; });
+  if (flowing) phase(w, mj, s, "flow", 0.0, 8000, h, [](double ek) { return ek < 1e-6; });
+  fmt::print("{} problems in {}\n", h.saved, out.string());
+  return 0;
+}
+
+struct Method {
+  std::string name;
+  SolverSettings settings;
+};
+
+std::vector<Method> methods() {
+  std::vector<Method> m;
+  m.push_back({"nlgs_fixed10", reference_nlgs()});
+  SolverSettings adaptive = reference_nlgs();
+  adaptive.cadence = CheckCadence::adaptive;
+  m.push_back({"nlgs_adaptive", adaptive});
+  SolverSettings symmetric = adaptive;
+  symmetric.order = SweepOrder::symmetric;
+  m.push_back({"symmetric", symmetric});
+  SolverSettings backward = adaptive;
+  backward.order = SweepOrder::backward;
+  m.push_back({"backward", backward});
+  for (double omega : {1.2, 1.4}) {
+    SolverSettings relaxed = symmetric;
+    relaxed.relaxation = omega;
+    m.push_back({fmt::format("symmetric_w{:.1f}", omega), relaxed});
+  }
+  return m;
+}
+
+struct Result {
+  SolveStats stats;
+  double ms = 0;
+  ConvergenceNorms reference;  // the norms of the returned impulses, recomputed independently
+};
+
+Result solve_timed(const ContactProblem& problem, const SolverSettings& s, int repeats) {
+  Result r;
+  r.ms = 1e300;
+  SolverWorkspace ws;
+  for (int k = 0; k < repeats; ++k) {
+    ContactProblem p = problem;
+    const auto t0 = Clock::now();
+    r.stats = solve_contacts(p, s, ws);
+    r.ms = std::min(r.ms, 1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+    if (k == 0) r.reference = convergence_norms(p, s.tol);
+  }
+  return r;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+constexpr const char* kHeader =
+    "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
+    "ref_maxm_dv,ref_converged";
+
+int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats) {
+  std::vector<fs::path> files;
+  for (const fs::path& d : dirs)
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.path().extension() == ".h5") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const bool fresh = !fs::exists(csv);
+  std::ofstream out(csv, std::ios::app);
+  if (fresh) out << kHeader << '\n';
+  const std::vector<Method> ms = methods();
+  std::vector<double> total_ms(ms.size(), 0.0), total_sweeps(ms.size(), 0.0);
+  for (const fs::path& f : files) {
+    const ContactProblem p = read_contact_problem(f);
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+      const Result r = solve_timed(p, ms[m].settings, repeats);
+      const bool ref_ok = is_converged(r.reference, ms[m].settings.norm);
+      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{}\n",
+                         f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
+                         r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
+                         1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
+                         ref_ok);
+      total_ms[m] += r.ms;
+      total_sweeps[m] += r.stats.sweeps;
+      fmt::print("{:34s} {:18s} {:6d} sweeps {:4d} checks {:9.2f} ms {}\n", f.filename().string(),
+                 ms[m].name, r.stats.sweeps, r.stats.checks, r.ms,
+                 r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
+    }
+  }
+  fmt::print("\n{} problems; mean per problem:\n", files.size());
+  for (std::size_t m = 0; m < ms.size(); ++m)
+    fmt::print("  {:18s} {:8.1f} sweeps {:9.2f} ms  speed-up {:5.2f}\n", ms[m].name,
+               total_sweeps[m] / files.size(), total_ms[m] / files.size(),
+               total_ms[0] / total_ms[m]);
+  return 0;
+}
+
+}  // namespace
+}  // namespace unjam::bench
+
+int main(int argc, char** argv) {
+  using namespace unjam::bench;
+  CLI::App app{"hard_problems: capture hard contact problems and compare solvers on them"};
+  app.require_subcommand(1);
+  fs::path pile, out;
+  int min_sweeps = 100, spacing = 25, repeats = 1;
+  CLI::App* h = app.add_subcommand("harvest", "tilt a pile and dump its hard steps");
+  h->add_option("--pile", pile, "deposited pile (pile.h5 or a snapshot)")->required();
+  h->add_option("--out", out, "directory of the dumps")->required();
+  h->add_option("--min-sweeps", min_sweeps, "sweeps that make a step hard");
+  h->add_option("--spacing", spacing, "steps between two dumps of a phase");
+  std::vector<fs::path> dirs;
+  std::string machine = host_name();
+  fs::path results_dir = fs::path(UNJAM_SOURCE_DIR) / "bench" / "results";
+  CLI::App* c = app.add_subcommand("compare", "solve the dumps with each method");
+  c->add_option("dirs", dirs, "directories of dumps")->required();
+  c->add_option("--repeats", repeats, "solves of each problem per method (best is kept)");
+  c->add_option("--machine", machine, "results file bench/results/<machine>_hard_problems.csv");
+  CLI11_PARSE(app, argc, argv);
+  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing);
+  return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats);
+}
