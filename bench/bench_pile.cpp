@@ -25,7 +25,10 @@ World deposit(int disks, std::uint64_t seed) {
   d.disks = disks;
   d.seed = seed;
   World w = place_disks(d);
-  const StepSettings s = paper_step_settings(d.d_min);
+  // Deposited with a check every 10 sweeps, as the first cached piles were: the same pile, bit
+  // for bit, whatever the engine's default cadence.
+  StepSettings s = paper_step_settings(d.d_min);
+  s.solver.cadence = CheckCadence::fixed;
   MoreauJean mj;
   const auto t0 = std::chrono::steady_clock::now();
   long long sweeps = 0;

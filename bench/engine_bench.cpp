@@ -173,6 +173,7 @@ int main(int argc, char** argv) {
   std::string machine = host_name(), cache,
               results_dir = std::string(UNJAM_SOURCE_DIR) + "/bench/results", note;
   bool append = true;
+  std::string cadence = "adaptive", order = "forward";
   app.add_option("--disks", disks, "number of disks of the pile");
   app.add_option("--seed", seed, "placement seed of the pile");
   app.add_option("--steps", steps, "tilting steps timed (0.001 deg/step)");
@@ -185,6 +186,10 @@ int main(int argc, char** argv) {
   app.add_option("--results-dir", results_dir, "directory of the results CSV files");
   app.add_option("--note", note, "free text stored in the row (no commas)");
   app.add_flag("!--no-append", append, "print only, do not append a row");
+  app.add_option("--cadence", cadence, "check cadence: adaptive or fixed (every 10 sweeps)")
+      ->check(CLI::IsMember({"adaptive", "fixed"}));
+  app.add_option("--order", order, "sweep order: forward, backward or symmetric")
+      ->check(CLI::IsMember({"forward", "backward", "symmetric"}));
   CLI11_PARSE(app, argc, argv);
   if (cache.empty())
     cache = (std::filesystem::canonical("/proc/self/exe").parent_path() /
@@ -193,7 +198,11 @@ int main(int argc, char** argv) {
 
   World w = cached_pile(cache, disks, seed);
   const double load = load_average();
-  const StepSettings s = paper_step_settings(2e-3);
+  StepSettings s = paper_step_settings(2e-3);
+  s.solver.cadence = cadence == "fixed" ? CheckCadence::fixed : CheckCadence::adaptive;
+  s.solver.order = order == "forward"    ? SweepOrder::forward
+                   : order == "backward" ? SweepOrder::backward
+                                         : SweepOrder::symmetric;
   std::vector<int> capture_at;
   for (int k = 1; k <= problems; ++k) capture_at.push_back(k * steps / (problems + 1));
   std::vector<ContactProblem> captured;

@@ -111,17 +111,9 @@ std::vector<Method> methods() {
   SolverSettings adaptive = reference_nlgs();
   adaptive.cadence = CheckCadence::adaptive;
   m.push_back({"nlgs_adaptive", adaptive});
-  SolverSettings symmetric = adaptive;
-  symmetric.order = SweepOrder::symmetric;
-  m.push_back({"symmetric", symmetric});
   SolverSettings backward = adaptive;
   backward.order = SweepOrder::backward;
   m.push_back({"backward", backward});
-  for (double omega : {1.2, 1.4}) {
-    SolverSettings relaxed = symmetric;
-    relaxed.relaxation = omega;
-    m.push_back({fmt::format("symmetric_w{:.1f}", omega), relaxed});
-  }
   return m;
 }
 

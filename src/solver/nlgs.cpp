@@ -78,15 +78,10 @@ std::vector<ContactPacket<W>>& packets(SolverWorkspace& ws) {
   }
 }
 
-// Copies the contacts into packets in schedule order, W of the same key per packet (a packet
-// left with fewer repeats its first contact in the other lanes), with max(0, g_m/h) and the W
-// blocks of the check pass computed once for the solve. The lanes are assigned first, then the
-// contacts are read in their own order, which streams through memory instead of jumping.
+// Assigns the contacts to lanes in schedule order, W of the same key per packet (a packet left
+// with fewer repeats its first contact in the other lanes).
 template <int W>
-void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
-  const std::size_t n = p.contacts.size();
-  std::vector<ContactPacket<W>>& out = packets<W>(ws);
-  out.resize(ws.packet_count);  // every field of a used packet is overwritten
+void assign_lanes(std::size_t n, SolverWorkspace& ws) {
   ws.contact_of.resize(W * ws.packet_count);
   ws.position.resize(n);
   ws.partial.clear();
@@ -102,6 +97,20 @@ void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
     ws.contact_of[next++] = ws.order[pos];
   }
   if (next % W != 0) ws.partial.push_back(next);
+  for (std::uint32_t end : ws.partial) {  // the lane after the last used one
+    const std::uint32_t q = end / W, used = end % W;
+    for (std::uint32_t l = used; l < W; ++l) ws.contact_of[W * q + l] = ws.contact_of[W * q];
+  }
+}
+
+// Copies the contacts into their lanes, with max(0, g_m/h) and the W blocks of the check pass
+// computed once for the solve. The contacts are read in their own order, which streams through
+// memory instead of jumping.
+template <int W>
+void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
+  const std::size_t n = p.contacts.size();
+  std::vector<ContactPacket<W>>& out = packets<W>(ws);
+  out.resize(ws.packet_count);  // every field of a used packet is overwritten
   const double inv_h = 1.0 / p.h;
   ws.w_nn.resize(n);
   ws.w_tt.resize(n);
@@ -113,11 +122,28 @@ void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
     ws.w_nn[k] = w[0];
     ws.w_tt[k] = w[1];
   }
-  for (std::uint32_t end : ws.partial) {  // the lane after the last used one
-    const std::uint32_t q = end / W, used = end % W;
-    repeat_first_lane(out[q], static_cast<int>(used));
-    for (std::uint32_t l = used; l < W; ++l) ws.contact_of[W * q + l] = ws.contact_of[W * q];
+  for (std::uint32_t end : ws.partial) repeat_first_lane(out[end / W], static_cast<int>(end % W));
+}
+
+// True if the schedule and lanes of the last solve hold for this problem: the same width, no
+// shuffle (its order changes with every step's seed) and the same bodies and contact pairs in
+// the same order, which are all the schedule depends on. Records the pairs for the next solve.
+bool same_layout(const ContactProblem& p, const SolverSettings& s, int lanes,
+                 SolverWorkspace& ws) {
+  const std::size_t n = p.contacts.size();
+  bool same = !s.shuffle && ws.layout_lanes == lanes && ws.layout_bodies == p.bodies.size() &&
+              ws.pairs.size() == n;
+  ws.pairs.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Contact& c = p.contacts[k];
+    const std::uint64_t pair = static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.a)) << 32 |
+                               static_cast<std::uint32_t>(c.b);
+    same = same && ws.pairs[k] == pair;
+    ws.pairs[k] = pair;
   }
+  ws.layout_lanes = s.shuffle ? 0 : lanes;
+  ws.layout_bodies = p.bodies.size();
+  return same;
 }
 
 // Writes the impulses and statuses back to the problem's contacts, packet by packet, and counts
@@ -227,9 +253,10 @@ ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol)
 // the sweep where the decrease of the norms predicts convergence. With η the criterion's worst
 // ratio (converged when η < 1; criterion_ratio) at the last two checks, after s1 < s2 sweeps,
 // the norms fall by ρ = (η2/η1)^(1/(s2 − s1)) per sweep, so η2 ρ^k < 1 after
-// k = ln η2 / ln(1/ρ) sweeps. The wait is kept within [s/16, max(check_every, s/4)] (s the
+// k = ln η2 / ln(1/ρ) sweeps. The wait is kept within [s/16, max(check_every, s/8)] (s the
 // sweeps done): a check costs about one and a half sweeps, so checks stay under a tenth of the
-// work, and the sweeps done past convergence under a quarter. Without a decrease to extrapolate
+// work, and the sweeps done past convergence under an eighth (with s/4, 9 % more sweeps than a
+// check every 10 on captured hard problems; with s/8, 1 %). Without a decrease to extrapolate
 // (the second check, or η not falling) the wait doubles.
 //   Rejected: norms accumulated during the updating sweep (LMGC90's way). They measure the change
 // the sweep made, not the residual of the impulses it returns, and summing them in lanes would
@@ -251,7 +278,7 @@ class CheckSchedule {
       const double fall_per_sweep = std::log(last_eta_ / eta) / (sweeps - last_sweeps_);
       wait = std::ceil(std::log(eta) / fall_per_sweep);
     }
-    const double lo = std::max(1, sweeps / 16), hi = std::max(s_.check_every, sweeps / 4);
+    const double lo = std::max(1, sweeps / 16), hi = std::max(s_.check_every, sweeps / 8);
     wait_ = static_cast<int>(std::clamp(wait, lo, hi));  // NaN η: the wait doubled above
     last_sweeps_ = sweeps;
     last_eta_ = eta;
@@ -273,7 +300,11 @@ bool backward_sweep(SweepOrder order, int sweep) {
 template <int W>
 void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
                   SolverWorkspace& ws, SolveStats& stats) {
-  schedule(p, n_disks, W, ws);
+  if (!same_layout(p, s, W, ws)) {
+    visiting_order(p.contacts.size(), s, ws.order);
+    schedule(p, n_disks, W, ws);
+    assign_lanes<W>(p.contacts.size(), ws);
+  }
   pack<W>(p, n_disks, ws);
   ContactPacket<W>* packed = packets<W>(ws).data();
   // The warm start in packet order adds each body's contributions in the order of its contacts
@@ -361,7 +392,6 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     stats.converged = true;
     return stats;
   }
-  visiting_order(p.contacts.size(), s, ws.order);
   const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
   if (lanes == 4) {
     solve_packed<4>(p, s, n_disks, ws, stats);

@@ -25,7 +25,12 @@ enum class ConvergenceNorm { quad, maxm, qm16 };
 enum class CheckCadence { fixed, adaptive };
 
 // The direction of each sweep through the visiting order: always forward, always backward, or
-// forward and backward in turn (symmetric Gauss–Seidel).
+// forward and backward in turn (symmetric Gauss–Seidel). Contacts are sorted by (a, b) and disks
+// numbered bottom-up, so backward visits a pile from its surface down: the weight of the grains
+// above reaches a contact in the sweep that updates it, where a forward sweep brings it down by
+// about one contact per sweep. On 24 hard problems captured from a 4000-disk pile (loading to
+// 18°, the reversal, the avalanche) backward needs 0.65 of forward's sweeps, symmetric 1.36×
+// (bench/hard_problems).
 enum class SweepOrder { forward, backward, symmetric };
 
 struct SolverSettings {
@@ -33,9 +38,9 @@ struct SolverSettings {
   double tol = 1.666e-4;                         // tolerance of the norms [-]
   CheckCadence cadence = CheckCadence::adaptive;  // when to check
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
-  SweepOrder order = SweepOrder::forward;  // direction of the sweeps
+  SweepOrder order = SweepOrder::backward;  // direction of the sweeps
   int max_sweeps = 10000;                  // sweep cap per step
-  double relaxation = 1.0;                       // ω: R ← ω R_local + (1 − ω) R
+  double relaxation = 1.0;  // ω: R ← ω R_local + (1 − ω) R
   bool shuffle = false;                          // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;                // seed of that order
   bool strict = false;                           // throw SolverNotConverged at the cap
@@ -58,8 +63,9 @@ struct SolveStats {
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
-// nothing. Nothing in it carries over from one solve to the next: a solve with a fresh workspace
-// gives the same bits as one with a used workspace. The members are the internals of nlgs.cpp;
+// nothing. What carries over from one solve to the next is the schedule, reused when the contact
+// pairs repeat; it is a function of the pairs alone, so a solve with a fresh workspace gives the
+// same bits as one with a used workspace. The members are the internals of nlgs.cpp;
 // callers only keep the object alive.
 struct SolverWorkspace {
   // Packet width: 0 = the widest this processor runs (4 with AVX, else 2); 2 or 4 to force one.
@@ -80,6 +86,10 @@ struct SolverWorkspace {
   std::vector<std::uint32_t> start;        // counting-sort buckets of the keys
   std::vector<std::uint32_t> sorted;       // visiting positions in schedule order
   std::vector<std::uint32_t> last;         // per body: level of the last contact touching it
+  // The layout above (schedule and lanes) is kept while the contact pairs stay the same.
+  std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
+  std::size_t layout_bodies = 0;     // bodies of the last solve
+  int layout_lanes = 0;              // W of the layout; 0: none to reuse
 };
 
 class SolverNotConverged : public std::runtime_error {

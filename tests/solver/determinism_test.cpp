@@ -35,10 +35,10 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
 // when anything changes the floating-point operations of a step (their order included). A
 // change that does so on purpose (e.g. a reordered sweep) must update them in the same commit
 // and say why; an unexpected change means results are no longer reproducible across builds.
-//   kGoldenHash: the default settings (adaptive check cadence since it was introduced).
+//   kGoldenHash: the default settings (adaptive check cadence, backward sweeps).
 //   kGoldenHashFixedCadence: a check every 10 sweeps, forward sweeps, the engine's behaviour
 // before the adaptive cadence; its value is the hash of that engine (unchanged since then).
-constexpr std::uint64_t kGoldenHash = 0xee9bf1f67e19b234;
+constexpr std::uint64_t kGoldenHash = 0x6f4758f83f9eadbd;
 constexpr std::uint64_t kGoldenHashFixedCadence = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
