@@ -3,7 +3,8 @@
 //   hard_problems harvest --pile PILE.h5 --out DIR   tilt a deposited pile 0 → 18° → 16° at
 //       0.001°/step (the θ_rev = 18° reversal), then from 18° up to the avalanche and through its
 //       flow; every step whose solve needs ≥ --min-sweeps sweeps (with the reference settings)
-//       is written to DIR as a contact-problem dump, at most one per --spacing steps.
+//       is written to DIR as a contact-problem dump, at most one per --spacing steps
+//       (--defaults: with the default solver settings instead).
 //   hard_problems compare DIR...   solves every dump of the directories with each method and
 //       appends one row per (problem, method) to bench/results/<machine>_hard_problems.csv.
 #include <fmt/core.h>
@@ -50,8 +51,8 @@ struct Harvest {
 // One phase of the harvest: `steps` steps from θ_g = start at `rate` deg/step (0 holds), ending
 // early when `stop` says so.
 template <class Stop>
-void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, double rate,
-           int steps, Harvest& h, Stop&& stop) {
+void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, double rate, int steps,
+           Harvest& h, Stop&& stop) {
   const double start = w.tilt_deg;
   int last_saved = -h.spacing;
   long long sweeps = 0;
@@ -81,11 +82,12 @@ void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, dou
   }
 }
 
-int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing) {
+int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing,
+            bool defaults) {
   World w = read_snapshot(pile).world;
   fs::create_directories(out);
   StepSettings s = paper_step_settings(2e-3);
-  s.solver = reference_nlgs();
+  if (!defaults) s.solver = reference_nlgs();
   Harvest h{out, min_sweeps, spacing};
   MoreauJean mj;
   const auto never = [](double) { return false; };
@@ -197,6 +199,9 @@ int main(int argc, char** argv) {
   h->add_option("--out", out, "directory of the dumps")->required();
   h->add_option("--min-sweeps", min_sweeps, "sweeps that make a step hard");
   h->add_option("--spacing", spacing, "steps between two dumps of a phase");
+  bool defaults = false;
+  h->add_flag("--defaults", defaults,
+              "step with the default solver settings (else: a check every 10 sweeps, forward)");
   std::vector<fs::path> dirs;
   std::string machine = host_name();
   fs::path results_dir = fs::path(UNJAM_SOURCE_DIR) / "bench" / "results";
@@ -205,6 +210,6 @@ int main(int argc, char** argv) {
   c->add_option("--repeats", repeats, "solves of each problem per method (best is kept)");
   c->add_option("--machine", machine, "results file bench/results/<machine>_hard_problems.csv");
   CLI11_PARSE(app, argc, argv);
-  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing);
+  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults);
   return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats);
 }

@@ -49,7 +49,7 @@ inline constexpr NamedValue<ConvergenceNorm> norm_names[] = {{"qm16", Convergenc
                                                              {"quad", ConvergenceNorm::quad},
                                                              {"maxm", ConvergenceNorm::maxm}};
 inline constexpr NamedValue<CheckCadence> cadence_names[] = {{"adaptive", CheckCadence::adaptive},
-                                                            {"fixed", CheckCadence::fixed}};
+                                                             {"fixed", CheckCadence::fixed}};
 inline constexpr NamedValue<SweepOrder> order_names[] = {{"forward", SweepOrder::forward},
                                                          {"backward", SweepOrder::backward},
                                                          {"symmetric", SweepOrder::symmetric}};

@@ -77,8 +77,8 @@ void apply_packet_impulses(const ContactPacket<W>* packets, std::size_t count,
 // One Gauss–Seidel sweep over packets[0..count) in order (backward: in the reverse order, which
 // is the reverse visiting order, since the contacts of a level share no body), relaxation ω.
 template <int W>
-void sweep_packets(ContactPacket<W>* packets, std::size_t count, BodyVelocity* bodies,
-                   double omega, bool backward);
+void sweep_packets(ContactPacket<W>* packets, std::size_t count, BodyVelocity* bodies, double omega,
+                   bool backward);
 
 // The check pass's local problems: for each lane, the current impulses R⁻ and the local solution
 // R⁺ (nothing is updated), written at terms[contact_of[W × packet + lane]].

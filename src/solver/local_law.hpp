@@ -22,27 +22,51 @@
 
 namespace unjam {
 
-struct LocalSolution {
-  double rn, rt;
-  ContactStatus status;
-};
-
-// Exact solution from the trial impulses (R_n*, R_t*), friction coefficient μ ≥ 0:
+// The law on trial impulses (R_n*, R_t*), friction coefficient μ ≥ 0, written once for one
+// contact (T = double) and for W contacts in the lanes of a vector (T a vector of doubles,
+// packet_kernel.hpp): the same operations in the same order in every lane, so the sweep, the
+// check pass and the tests run this one definition.
 //   open  if R_n* ≤ 0:        R = 0;
 //   stick if |R_t*| ≤ μR_n*:  R = R*;
 //   slide otherwise:          R = (R_n*, μR_n* sign R_t*).
 // Written with selects rather than early returns: in a moving pile the branch of neighbouring
 // contacts is unpredictable, and a mispredicted branch in the sweep costs more than evaluating
 // both sides. The values are the same as the enumeration's for every input (NaN included).
+// Ops supplies select(mask, a, b), abs(x) and copysign(magnitude, sign) for T.
+template <class T, class Mask>
+struct Projection {
+  T rn, rt;
+  Mask open, stick;  // the branch: open, else stick or slide
+};
+
+template <class Ops, class T>
+[[gnu::always_inline]] inline auto coulomb_projection(T rn_trial, T rt_trial, T mu) {
+  const auto open = rn_trial <= T{};
+  const T limit = mu * rn_trial;
+  const auto stick = Ops::abs(rt_trial) <= limit;
+  const T rt = Ops::select(open, T{}, Ops::select(stick, rt_trial, Ops::copysign(limit, rt_trial)));
+  return Projection<T, decltype(open)>{Ops::select(open, T{}, rn_trial), rt, open, stick};
+}
+
+// The lane operations of one contact.
+struct ScalarOps {
+  static double select(bool m, double a, double b) { return m ? a : b; }
+  static double abs(double x) { return std::abs(x); }
+  static double copysign(double magnitude, double sign) { return std::copysign(magnitude, sign); }
+};
+
+struct LocalSolution {
+  double rn, rt;
+  ContactStatus status;
+};
+
+// coulomb_projection for one contact, with its status.
 inline LocalSolution project_coulomb(double rn_trial, double rt_trial, double mu) {
-  const bool open = rn_trial <= 0.0;
-  const double limit = mu * rn_trial;
-  const bool stick = std::abs(rt_trial) <= limit;
-  const double rt = stick ? rt_trial : std::copysign(limit, rt_trial);
-  const ContactStatus status = open    ? ContactStatus::open
-                               : stick ? ContactStatus::stick
-                                       : ContactStatus::slide;
-  return {open ? 0.0 : rn_trial, open ? 0.0 : rt, status};
+  const auto p = coulomb_projection<ScalarOps>(rn_trial, rt_trial, mu);
+  const ContactStatus status = p.open    ? ContactStatus::open
+                               : p.stick ? ContactStatus::stick
+                                         : ContactStatus::slide;
+  return {p.rn, p.rt, status};
 }
 
 struct LocalProblem {

@@ -1,13 +1,15 @@
-// The pieces of one NLGS update in impulse form, shared by the sweep and the convergence check
-// (nlgs.cpp, contact_packet.cpp). C is any contact type with the fields of Contact: nx, ny,
-// ra, rb, ca, cb, mu, inv_w_nn, inv_w_tt, rn, rt.
+// The pieces of one NLGS update in impulse form, for one contact: the reference that the
+// convergence norms of nlgs.cpp (convergence_norms) and the tests use; the sweep runs the same
+// operations on W contacts at a time (packet_kernel.hpp). C is any contact type with the fields
+// of Contact: nx, ny, ra, rb, ca, cb, mu, inv_w_nn, inv_w_tt, rn, rt.
 //
-//   local velocity (SPEC §2.2)   u_n = (v_b − v_a)·n,  u_t = (v_b − v_a)·t − r_a ω_a − r_b ω_b
-//   trial impulses               R_n* = R_n − (u_n + max(0, g_m/h)) / W_nn,  R_t* = R_t − u_t /
-//   W_tt local solution               project_coulomb(R_n*, R_t*, μ)   (local_law.hpp) relaxation
-//   R ← ω R_local + (1 − ω) R velocity update              v_b += (ΔR_n n + ΔR_t t)/m_b,  ω_b −=
-//   (r_b/I_b) ΔR_t,
-//                                v_a −= (ΔR_n n + ΔR_t t)/m_a,  ω_a −= (r_a/I_a) ΔR_t
+//   local velocity (SPEC §2.2)  u_n = (v_b − v_a)·n,  u_t = (v_b − v_a)·t − r_a ω_a − r_b ω_b
+//   trial impulses              R_n* = R_n − (u_n + max(0, g_m/h)) / W_nn,
+//                               R_t* = R_t − u_t / W_tt
+//   local solution              project_coulomb(R_n*, R_t*, μ)   (local_law.hpp)
+//   relaxation                  R ← ω R_local + (1 − ω) R
+//   velocity update             v_b += (ΔR_n n + ΔR_t t)/m_b,  ω_b −= (r_b/I_b) ΔR_t,
+//                               v_a −= (ΔR_n n + ΔR_t t)/m_a,  ω_a −= (r_a/I_a) ΔR_t
 // The trial impulses are the impulses that zero the local velocity: with u = u⁰ + W R,
 // R* = −W⁻¹(u⁰ + gap term) = R − W⁻¹(u + gap term), computed with precomputed 1/W.
 #pragma once

@@ -128,8 +128,7 @@ void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
 // True if the schedule and lanes of the last solve hold for this problem: the same width, no
 // shuffle (its order changes with every step's seed) and the same bodies and contact pairs in
 // the same order, which are all the schedule depends on. Records the pairs for the next solve.
-bool same_layout(const ContactProblem& p, const SolverSettings& s, int lanes,
-                 SolverWorkspace& ws) {
+bool same_layout(const ContactProblem& p, const SolverSettings& s, int lanes, SolverWorkspace& ws) {
   const std::size_t n = p.contacts.size();
   bool same = !s.shuffle && ws.layout_lanes == lanes && ws.layout_bodies == p.bodies.size() &&
               ws.pairs.size() == n;
@@ -265,9 +264,7 @@ class CheckSchedule {
  public:
   explicit CheckSchedule(const SolverSettings& s) : s_(s) {}
 
-  int first_wait() {
-    return wait_ = s_.cadence == CheckCadence::fixed ? s_.check_every : 1;
-  }
+  int first_wait() { return wait_ = s_.cadence == CheckCadence::fixed ? s_.check_every : 1; }
 
   // The sweeps to do before the next check, after a check that failed with ratio eta after
   // `sweeps` sweeps.

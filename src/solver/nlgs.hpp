@@ -34,16 +34,16 @@ enum class CheckCadence { fixed, adaptive };
 enum class SweepOrder { forward, backward, symmetric };
 
 struct SolverSettings {
-  ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
-  double tol = 1.666e-4;                         // tolerance of the norms [-]
+  ConvergenceNorm norm = ConvergenceNorm::qm16;   // criterion (see is_converged)
+  double tol = 1.666e-4;                          // tolerance of the norms [-]
   CheckCadence cadence = CheckCadence::adaptive;  // when to check
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
   SweepOrder order = SweepOrder::backward;  // direction of the sweeps
-  int max_sweeps = 10000;                  // sweep cap per step
-  double relaxation = 1.0;  // ω: R ← ω R_local + (1 − ω) R
-  bool shuffle = false;                          // sweep in a seeded random order
-  std::uint64_t shuffle_seed = 0;                // seed of that order
-  bool strict = false;                           // throw SolverNotConverged at the cap
+  int max_sweeps = 10000;                   // sweep cap per step
+  double relaxation = 1.0;                  // ω: R ← ω R_local + (1 − ω) R
+  bool shuffle = false;                     // sweep in a seeded random order
+  std::uint64_t shuffle_seed = 0;           // seed of that order
+  bool strict = false;                      // throw SolverNotConverged at the cap
 };
 
 // LMGC90's norms, already divided by tol: converged when below 1 (or 16.666).

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "contact_packet.hpp"
+#include "local_law.hpp"
 
 namespace unjam {
 namespace {
@@ -52,6 +53,16 @@ template <int W>
   return (typename Lanes<W>::d)(((M)magnitude & ~sign_bits<W>()) | ((M)sign & sign_bits<W>()));
 }
 
+// The lane operations of local_law.hpp's coulomb_projection on W lanes.
+template <int W>
+struct VectorOps {
+  using D = typename Lanes<W>::d;
+  using M = typename Lanes<W>::m;
+  static D select(M m, D a, D b) { return unjam::select<W>(m, a, b); }
+  static D abs(D x) { return unjam::abs<W>(x); }
+  static D copysign(D magnitude, D sign) { return unjam::copysign<W>(magnitude, sign); }
+};
+
 // Field f of the W bodies idx[0..W) as a vector, and back.
 template <int W>
 [[gnu::always_inline]] inline typename Lanes<W>::d gather(const BodyVelocity* bodies,
@@ -95,9 +106,9 @@ template <int W>
 }
 
 // The local problems of a packet (local_update.hpp, lane by lane): the bodies' velocities, the
-// local velocity, the trial impulses and project_coulomb. For a wall contact (kWall) body a is
-// immovable and all zero: its terms are exact zeros (v_b − (+0) = v_b, r_a ω_a = +0), so they
-// are left out, which gives the same bits.
+// local velocity, the trial impulses and coulomb_projection (local_law.hpp). For a wall contact
+// (kWall) body a is immovable and all zero: its terms are exact zeros (v_b − (+0) = v_b, r_a ω_a =
+// +0), so they are left out, which gives the same bits.
 template <int W>
 struct LaneSolution {
   Velocities<W> a, b;                       // the bodies' velocities (a: not read for walls)
@@ -127,12 +138,11 @@ template <int W, bool kWall>
   s.rt0 = load<W>(c.rt);
   const D rn_trial = s.rn0 - (un + load<W>(c.gap_term)) * load<W>(c.inv_w_nn);
   const D rt_trial = s.rt0 - ut * load<W>(c.inv_w_tt);
-  // project_coulomb (local_law.hpp)
-  s.open = rn_trial <= D{};
-  const D limit = load<W>(c.mu) * rn_trial;
-  s.stick = abs<W>(rt_trial) <= limit;
-  s.rt_local = select<W>(s.open, D{}, select<W>(s.stick, rt_trial, copysign<W>(limit, rt_trial)));
-  s.rn_local = select<W>(s.open, D{}, rn_trial);
+  const auto law = coulomb_projection<VectorOps<W>>(rn_trial, rt_trial, load<W>(c.mu));
+  s.rn_local = law.rn;
+  s.rt_local = law.rt;
+  s.open = law.open;
+  s.stick = law.stick;
   return s;
 }
 

@@ -183,10 +183,15 @@ RunConfig awkward_config() {
   c.step.theta = 0.5000000000000001;
   c.step.detection.mu_grain = 0.3;
   c.step.detection.mu_wall = 0.0;
-  c.step.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, CheckCadence::fixed,
-                   7,                     SweepOrder::symmetric,
-                   70001,                 1.9999999999999998,
-                   true,                  42u,
+  c.step.solver = {ConvergenceNorm::maxm,
+                   5e-324 * 1e10,
+                   CheckCadence::fixed,
+                   7,
+                   SweepOrder::symmetric,
+                   70001,
+                   1.9999999999999998,
+                   true,
+                   42u,
                    true};
   c.protocol.preset = "custom";
   c.protocol.rate_deg_per_step = 0.0003;
