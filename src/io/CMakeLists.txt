@@ -1,35 +1,32 @@
-add_library(unjam_io
-  atomic_file.cpp
-  config_check.cpp
-  config_parse.cpp
-  config_presets.cpp
-  config_text.cpp
-  config_write.cpp
-  byte_stream.cpp
-  checkpoint.cpp
-  contact_table_hdf5.cpp
-  force_columns.cpp
-  hdf5_file.cpp
-  pile_picture.cpp
-  problem_dump.cpp
-  run_config.cpp
-  raster_image.cpp
-  round_trip_text.cpp
-  series_writer.cpp
-  snapshot_hdf5.cpp
-  vtk_writer.cpp
-  world_bytes.cpp
-)
-target_include_directories(unjam_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unjam_io PUBLIC unjam_solver unjam_measure HDF5::HDF5 PNG::PNG fmt::fmt)
+# Output formats, one library per concept (a subfolder each), so a format that reaches into
+# another fails to build:
+#   files    atomic writes, reading files back      (everything below writes through it)
+#   series   series.csv and timing.csv
+#   restart  byte streams, World bytes, checkpoints (exact restart)
+#   hdf5     HDF5 files: snapshots, piles, contact tables, contact-problem dumps
+#   render   pictures (PNG) and ParaView files (VTP, PVD)
+# unjam_io gathers them for the run layer.
+add_library(unjam_files files/atomic_file.cpp)
+target_include_directories(unjam_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/files)
+target_link_libraries(unjam_files PUBLIC unjam_core fmt::fmt)
 
-# Run configuration: TOML via toml++, presets/*.toml embedded as string literals in a generated
-# header (re-generated when a preset changes) so a run needs no source tree.
-target_link_libraries(unjam_io PUBLIC unjam_protocols PkgConfig::TOMLPP)
-foreach(preset paper quick)
-  set(preset_file ${PROJECT_SOURCE_DIR}/presets/${preset}.toml)
-  file(READ ${preset_file} UNJAM_PRESET_${preset})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${preset_file})
-endforeach()
-configure_file(config_presets_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/config_presets_data.hpp @ONLY)
-target_include_directories(unjam_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_library(unjam_series series/series_writer.cpp)
+target_include_directories(unjam_series PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/series)
+target_link_libraries(unjam_series PUBLIC unjam_files)
+
+add_library(unjam_restart restart/byte_stream.cpp restart/world_bytes.cpp restart/checkpoint.cpp)
+target_include_directories(unjam_restart PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/restart)
+target_link_libraries(unjam_restart PUBLIC unjam_files unjam_contacts)
+
+add_library(unjam_hdf5
+  hdf5/hdf5_file.cpp hdf5/snapshot_hdf5.cpp hdf5/contact_table_hdf5.cpp hdf5/problem_dump.cpp)
+target_include_directories(unjam_hdf5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hdf5)
+target_link_libraries(unjam_hdf5 PUBLIC unjam_files unjam_solver unjam_measure HDF5::HDF5)
+
+add_library(unjam_render render/raster_image.cpp render/pile_picture.cpp render/vtk_writer.cpp)
+target_include_directories(unjam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG)
+
+add_library(unjam_io INTERFACE)
+target_link_libraries(unjam_io INTERFACE unjam_files unjam_series unjam_restart unjam_hdf5
+                                         unjam_render)

@@ -7,10 +7,3 @@ unjam_add_test(io_output_test
   LIBS unjam_io
   LABELS io)
 target_compile_definitions(io_output_test PRIVATE UNJAM_IO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-
-# Run configuration: bad inputs with their exact error lines, defaults, presets, round trips.
-unjam_add_test(io_config_test
-  SOURCES config_errors_test.cpp config_round_trip_test.cpp
-  LIBS unjam_io
-  LABELS io)
-target_compile_definitions(io_config_test PRIVATE UNJAM_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
