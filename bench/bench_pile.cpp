@@ -13,8 +13,8 @@ namespace unjam::bench {
 StepSettings paper_step_settings(double d_min) {
   StepSettings s;
   s.detection.alert = 0.1 * 0.5 * d_min;
-  s.detection.mu_grain = 0.5;
-  s.detection.mu_wall = 0.5;
+  s.law.mu_grain = 0.5;
+  s.law.mu_wall = 0.5;
   return s;
 }
 

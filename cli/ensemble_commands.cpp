@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "ensemble.hpp"
 #include "interrupt.hpp"
+#include "protocol_catalogue.hpp"
 
 #ifndef UNJAM_PYTHON_DIR
 #define UNJAM_PYTHON_DIR ""
@@ -46,6 +49,13 @@ std::filesystem::path self_program() {
   return std::filesystem::read_symlink("/proc/self/exe");
 }
 
+// The aggregation or report of the ensemble in `dir`, by Debian's Python and python/unjam.
+int run_python(const char* module, const std::string& dir) {
+  const std::string path = std::string("PYTHONPATH=") + UNJAM_PYTHON_DIR;
+  fmt::print("{} /usr/bin/python3 -m {} {}\n", path, module, dir);
+  return run_process({"/usr/bin/python3", "-m", module, dir}, {path}) == 0 ? 0 : kExitFailure;
+}
+
 int run_and_report(const EnsembleSpec& spec, const std::string& dir, int jobs, bool force,
                    const char* python_module) {
   MpiSession mpi;
@@ -53,17 +63,22 @@ int run_and_report(const EnsembleSpec& spec, const std::string& dir, int jobs, b
   prepare_ensemble(spec, dir, o);
   mpi.barrier();
   install_interrupt_handlers();
-  const EnsembleOutcome out = run_ensemble(spec, dir, o);
+  EnsembleOutcome out;
+  std::exception_ptr failure;
+  try {
+    out = run_ensemble(spec, dir, o);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  // Every rank reaches the barrier, interrupted, failed or not: the others wait there.
+  mpi.barrier();
+  if (failure) std::rethrow_exception(failure);
   fmt::print("rank {}/{}: {} runs completed, {} already complete{}\n", mpi.rank(), mpi.size(),
              out.completed, out.skipped,
              out.interrupted ? ", interrupted (resubmit to continue)" : "");
   if (out.interrupted) return kExitResumable;
-  mpi.barrier();
   if (mpi.rank() != 0) return 0;
-  const std::string command =
-      fmt::format("PYTHONPATH={} /usr/bin/python3 -m {} {}", UNJAM_PYTHON_DIR, python_module, dir);
-  fmt::print("{}\n", command);
-  return std::system(command.c_str()) == 0 ? 0 : kExitFailure;
+  return run_python(python_module, dir);
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ void add_inspect_command(CLI::App& app) {
     const RunPaths paths(*dir);
     const RunConfig config = load_config(paths.config());
     fmt::print("run         {}\n", paths.dir.string());
-    fmt::print("name        {}\nprotocol    {}\n", config.name, config.protocol.preset);
+    fmt::print("name        {}\nprotocol    {}\n", config.name,
+               preset_name(config.protocol.preset));
     fmt::print("pile        {}\n", config.pile_file.empty()
                                        ? fmt::format("deposited: {} disks, seed {}",
                                                      config.pile.disks, config.pile.seed)

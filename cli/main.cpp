@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   unjam::cli::add_inspect_command(app);
   unjam::cli::add_measure_command(app);
   unjam::cli::add_ensemble_commands(app);
+  unjam::cli::add_columns_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

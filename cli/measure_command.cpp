@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "run_config.hpp"
 #include "sample.hpp"
+#include "series_columns.hpp"
 #include "snapshot_hdf5.hpp"
 
 namespace unjam::cli {
@@ -22,7 +23,7 @@ void add_measure_command(CLI::App& app) {
     const Snapshot snap = read_snapshot(*file);
     const MeasureSettings settings =
         config_file->empty() ? MeasureSettings{} : load_config(*config_file).measure;
-    const std::vector<std::string> names = sample_column_names();
+    const std::vector<std::string> names = column_names(ColumnKind::observable);
     const std::vector<double> values = measure_sample(snap.world, snap.h, settings, {});
     if (*csv) {
       for (std::size_t k = 0; k < names.size(); ++k) fmt::print("{}{}", k ? "," : "", names[k]);

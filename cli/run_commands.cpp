@@ -47,7 +47,7 @@ void add_run_like(CLI::App& app, const char* name, const char* help, bool deposi
   cmd->callback([args, deposit_only] {
     RunConfig config = load_config(args->config);
     if (deposit_only) {
-      config.protocol.preset = "deposit";
+      config.protocol.preset = ProtocolPreset::deposit;
       config.pile_file.clear();
     }
     if (!config.pile_file.empty())

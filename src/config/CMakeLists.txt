@@ -7,10 +7,11 @@ add_library(unjam_config
   config_presets.cpp
   config_text.cpp
   config_write.cpp
+  ensemble_config.cpp
   run_config.cpp
 )
 target_include_directories(unjam_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unjam_config PUBLIC unjam_protocols PkgConfig::TOMLPP)
+target_link_libraries(unjam_config PUBLIC unjam_protocols PkgConfig::TOMLPP fmt::fmt)
 foreach(preset paper quick)
   set(preset_file ${PROJECT_SOURCE_DIR}/presets/${preset}.toml)
   file(READ ${preset_file} UNJAM_PRESET_${preset})

@@ -44,6 +44,14 @@ class RangeChecker {
     issues_.push_back({prefix_ + std::string(key), unknown_name_reason(choices, given)});
   }
 
+  template <class E>
+  void choices(std::string_view key, std::vector<std::string>& values, const Choices<E>& choices,
+               std::string_view) {
+    for (const std::string& value : values)
+      if (choice_name(choices, value) == "?")
+        issues_.push_back({prefix_ + std::string(key), unknown_name_reason(choices, value)});
+  }
+
   void segments(std::string_view key, std::vector<Segment>& segments, std::string_view) {
     for (std::size_t i = 0; i < segments.size(); ++i) {
       RangeChecker segment(issues_, prefix_ + std::string(key) + "[" + std::to_string(i) + "].");
@@ -81,14 +89,12 @@ void check_relations(const RunConfig& c, std::vector<ConfigIssue>& issues) {
   if (p.d_max < p.d_min)
     issues.push_back({"pile.d_max", "must be >= pile.d_min (" + number_text(p.d_min) + ")",
                       "pile.d_min", "must be <= pile.d_max (" + number_text(p.d_max) + ")"});
-  const SolverSettings& s = c.step.solver;
+  const SolverSettings& s = c.solver;
   if (s.max_sweeps < s.check_every)
     issues.push_back({"solver.max_sweeps",
                       "must be >= solver.check_every (" + std::to_string(s.check_every) + ")",
                       "solver.check_every",
                       "must be <= solver.max_sweeps (" + std::to_string(s.max_sweeps) + ")"});
-  if (!(c.step.detection.alert > 0))
-    issues.push_back({"step.detection.alert", "must be > 0 (set it with resolve_alert)"});
   const DetectorSettings& d = c.detector;
   if (d.rest_energy >= d.avalanche_energy)
     issues.push_back(
@@ -109,14 +115,15 @@ void check_relations(const RunConfig& c, std::vector<ConfigIssue>& issues) {
 }
 
 void check_segments(const ProtocolSettings& p, std::vector<ConfigIssue>& issues) {
-  const bool custom = p.preset == "custom";
+  const bool custom = p.preset == ProtocolPreset::custom;
+  const std::string preset(preset_name(p.preset));
   if (custom && p.segments.empty())
     issues.push_back({"protocol.preset", "is 'custom' but no [[protocol.segments]] is given"});
   if (!custom && !p.segments.empty())
     issues.push_back({"protocol.segments",
-                      "only used when protocol.preset = 'custom' (it is '" + p.preset + "')",
+                      "only used when protocol.preset = 'custom' (it is '" + preset + "')",
                       "protocol.preset",
-                      "is '" + p.preset + "' but [[protocol.segments]] are given; use 'custom'"});
+                      "is '" + preset + "' but [[protocol.segments]] are given; use 'custom'"});
 }
 
 }  // namespace
@@ -128,6 +135,14 @@ std::vector<ConfigIssue> config_issues(const RunConfig& config) {
   visit_fields(copy, checker);
   check_relations(config, issues);
   check_segments(config.protocol, issues);
+  return issues;
+}
+
+std::vector<ConfigIssue> ensemble_issues(const EnsembleSpec& spec) {
+  std::vector<ConfigIssue> issues;
+  EnsembleSpec copy = spec;  // the schema visits mutable members; nothing is changed
+  RangeChecker checker(issues, "");
+  visit_ensemble_fields(copy, checker);
   return issues;
 }
 

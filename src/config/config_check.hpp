@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble_config.hpp"
 #include "run_config.hpp"
 
 namespace unjam {
@@ -21,5 +22,7 @@ struct ConfigIssue {
 
 // Every broken rule of `config`, in schema order.
 std::vector<ConfigIssue> config_issues(const RunConfig& config);
+// The same for an ensemble file: each key's range.
+std::vector<ConfigIssue> ensemble_issues(const EnsembleSpec& spec);
 
 }  // namespace unjam

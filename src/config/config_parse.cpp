@@ -15,6 +15,7 @@
 #include "config_presets.hpp"
 #include "config_schema.hpp"
 #include "config_text.hpp"
+#include "ensemble_config.hpp"
 #include "run_config.hpp"
 
 namespace unjam {
@@ -129,6 +130,28 @@ class TomlReader {
       }
     }
     problem(*node, path, unknown_name_reason(choices, text->get()));
+  }
+
+  template <class E>
+  void choices(std::string_view key, std::vector<std::string>& value, const Choices<E>& choices,
+               std::string_view) {
+    const toml::node* node = find(key);
+    if (!node) return;
+    const std::string path = prefix_ + std::string(key);
+    const toml::array* array = node->as_array();
+    if (!array) return wrong_type(*node, path, "an array of strings");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string element_path = path + "[" + std::to_string(i) + "]";
+      state_.lines[element_path] = line_of(element);
+      const auto* text = element.as_string();
+      if (!text) return wrong_type(element, element_path, "a string");
+      if (choice_name(choices, text->get()) == "?")
+        return problem(element, path, unknown_name_reason(choices, text->get()));
+      names.push_back(text->get());
+    }
+    value = std::move(names);
   }
 
   void segments(std::string_view key, std::vector<Segment>& value, std::string_view) {
@@ -315,16 +338,27 @@ std::string one_line(std::string_view text) {
   return line;
 }
 
-}  // namespace
-
-RunConfig parse_config(std::string_view toml_text, std::string_view file_name) {
-  toml::table root;
+toml::table parse_toml(std::string_view toml_text, std::string_view file_name) {
   try {
-    root = toml::parse(toml_text, file_name);
+    return toml::parse(toml_text, file_name);
   } catch (const toml::parse_error& e) {
     throw ConfigError(std::string(file_name), static_cast<int>(e.source().begin.line), "",
                       "invalid TOML: " + one_line(e.description()));
   }
+}
+
+// The first broken rule, placed on its line.
+void throw_broken(const std::vector<ConfigIssue>& issues, const std::map<std::string, int>& lines,
+                  std::string_view file_name) {
+  std::vector<Problem> broken;
+  for (const ConfigIssue& issue : issues) broken.push_back(locate(issue, lines));
+  if (!broken.empty()) throw_first(broken, file_name);
+}
+
+}  // namespace
+
+RunConfig parse_config(std::string_view toml_text, std::string_view file_name) {
+  const toml::table root = parse_toml(toml_text, file_name);
   ParseState state;
   RunConfig config = starting_config(root, state);
   TomlReader reader(root, "", state);
@@ -332,13 +366,21 @@ RunConfig parse_config(std::string_view toml_text, std::string_view file_name) {
   visit_fields(config, reader);
   reader.report_unknown_keys();
   if (!state.problems.empty()) throw_first(state.problems, file_name);
-
-  resolve_alert(config, config.pile.d_min / 2);
-  std::vector<Problem> broken;
-  for (const ConfigIssue& issue : config_issues(config))
-    broken.push_back(locate(issue, state.lines));
-  if (!broken.empty()) throw_first(broken, file_name);
+  throw_broken(config_issues(config), state.lines, file_name);
   return config;
+}
+
+EnsembleSpec parse_ensemble_spec(std::string_view toml_text, std::string_view file_name) {
+  const toml::table root = parse_toml(toml_text, file_name);
+  ParseState state;
+  EnsembleSpec spec;
+  TomlReader reader(root, "", state);
+  visit_ensemble_fields(spec, reader);
+  reader.report_unknown_keys();
+  if (!state.problems.empty()) throw_first(state.problems, file_name);
+  throw_broken(ensemble_issues(spec), state.lines, file_name);
+  if (spec.protocols.empty()) spec.protocols = standard_protocol_names();
+  return spec;
 }
 
 }  // namespace unjam

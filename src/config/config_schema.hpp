@@ -1,4 +1,4 @@
-// The schema of the run configuration, written once: every table and key in file order, with
+// The schemas of the run configuration and of the ensemble file, written once: every table and key in file order, with
 // the member it fills, its allowed range and its comment (meaning [unit]). The parser, the
 // checker and the writers are visitors walked over this list, so a key added here is parsed,
 // checked and printed everywhere.
@@ -9,13 +9,18 @@
 //   comment); template <class T, class E> void choice(std::string_view key, T& value, const
 //   Choices<E>&, std::string_view comment); void segments(std::string_view key,
 //   std::vector<Segment>& value, std::string_view comment);
+// and, for the ensemble file, template <class E> void choices(std::string_view key,
+//   std::vector<std::string>& value, const Choices<E>&, std::string_view comment).
 // with T one of bool, int, std::int64_t, std::uint64_t, double, std::string, std::vector<double>.
 #pragma once
 
 #include <limits>
 #include <span>
 #include <string_view>
+#include <vector>
 
+#include "ensemble_config.hpp"
+#include "protocol_catalogue.hpp"
 #include "run_config.hpp"
 
 namespace unjam {
@@ -57,17 +62,29 @@ inline constexpr NamedValue<SegmentKind> segment_kind_names[] = {
     {"hold", SegmentKind::hold},
     {"avalanche", SegmentKind::avalanche},
     {"settle", SegmentKind::settle}};
-inline constexpr NamedValue<std::string_view> protocol_names[] = {{"tilt", "tilt"},
-                                                                  {"cycle", "cycle"},
-                                                                  {"relax", "relax"},
-                                                                  {"custom", "custom"},
-                                                                  {"deposit", "deposit"}};
+template <ProtocolPreset P>
+inline constexpr NamedValue<ProtocolPreset> preset_entry{preset_name(P), P};
+inline constexpr NamedValue<ProtocolPreset> protocol_names[] = {
+    preset_entry<ProtocolPreset::tilt>, preset_entry<ProtocolPreset::cycle>,
+    preset_entry<ProtocolPreset::relax>, preset_entry<ProtocolPreset::custom>,
+    preset_entry<ProtocolPreset::deposit>};
+
+// The paper's protocols an ensemble file may name, from the catalogue.
+inline const Choices<std::string_view>& standard_protocol_choices() {
+  static const std::vector<NamedValue<std::string_view>> names = [] {
+    std::vector<NamedValue<std::string_view>> list;
+    for (const StandardProtocol& p : standard_protocols()) list.push_back({p.name, p.name});
+    return list;
+  }();
+  static const Choices<std::string_view> choices{"protocol", names};
+  return choices;
+}
 
 inline constexpr Choices<ConvergenceNorm> norm_choices{"convergence norm", norm_names};
 inline constexpr Choices<CorrelationMethod> correlation_choices{"correlation method",
                                                                 correlation_names};
 inline constexpr Choices<SegmentKind> segment_kind_choices{"segment kind", segment_kind_names};
-inline constexpr Choices<std::string_view> protocol_choices{"protocol", protocol_names};
+inline constexpr Choices<ProtocolPreset> protocol_choices{"protocol", protocol_names};
 
 template <class V>
 void visit_pile_fields(RunConfig& c, V& v) {
@@ -89,15 +106,15 @@ void visit_pile_fields(RunConfig& c, V& v) {
 template <class V>
 void visit_step_fields(RunConfig& c, V& v) {
   v.table("contact", "contact law and detection");
-  v.field("mu_grain", c.step.detection.mu_grain, non_negative,
+  v.field("mu_grain", c.contact.mu_grain, non_negative,
           "friction coefficient grain-grain [-]");
-  v.field("mu_wall", c.step.detection.mu_wall, non_negative, "friction coefficient grain-wall [-]");
+  v.field("mu_wall", c.contact.mu_wall, non_negative, "friction coefficient grain-wall [-]");
   v.field("alert_factor", c.alert_factor, positive,
           "alert distance = alert_factor x r_min: pairs closer than it are contacts [-]");
   v.table("time", "Moreau-Jean theta-method");
-  v.field("h", c.step.h, positive, "time step [s]");
-  v.field("theta", c.step.theta, Limits{0.5, 1}, "theta of the theta-method, in [0.5, 1] [-]");
-  SolverSettings& s = c.step.solver;
+  v.field("h", c.h, positive, "time step [s]");
+  v.field("theta", c.theta, Limits{0.5, 1}, "theta of the theta-method, in [0.5, 1] [-]");
+  SolverSettings& s = c.solver;
   v.table("solver", "non-linear Gauss-Seidel and its convergence test (LMGC90 norms)");
   v.choice("norm", s.norm, norm_choices, "convergence criterion: qm16 | quad | maxm");
   v.field("tol", s.tol, positive, "tolerance of the norms [-]");
@@ -203,6 +220,18 @@ void visit_segment(Segment& s, V& v) {
     v.field("steps", s.steps, at_least_one, "hold: duration [steps]");
   if (s.kind == SegmentKind::settle)
     v.field("steps", s.steps, non_negative, "settle: at most this many steps; 0 = no cap");
+}
+
+// All keys of the ensemble file.
+template <class V>
+void visit_ensemble_fields(EnsembleSpec& e, V& v) {
+  v.table("", "");
+  v.field("base", e.base, any, "run preset name or run configuration file");
+  v.field("piles", e.piles, at_least_one, "K, number of piles");
+  v.field("master_seed", e.master_seed, non_negative,
+          "pile k is deposited with seed mix_seed(master_seed, k)");
+  v.choices("protocols", e.protocols, standard_protocol_choices(),
+            "the paper's protocols run on every pile; absent or [] = all");
 }
 
 }  // namespace unjam

@@ -123,7 +123,7 @@ std::string resolved_config_toml(const RunConfig& config) {
   const std::string banner =
       "# unjam run configuration, resolved: every value of this run.\n"
       "# Derived: contact alert distance = " +
-      number_text(config.step.detection.alert) + " m (alert_factor x r_min)\n";
+      number_text(config.alert_factor * (config.pile.d_min / 2)) + " m (alert_factor x r_min)\n";
   return write_config(config, banner);
 }
 

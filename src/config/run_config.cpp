@@ -26,24 +26,22 @@ ConfigError::ConfigError(std::string file, int line, std::string key, std::strin
       key_(std::move(key)),
       reason_(std::move(reason)) {}
 
-void resolve_alert(RunConfig& config, double r_min) {
-  config.step.detection.alert = config.alert_factor * r_min;
+StepSettings step_settings(const RunConfig& config, double r_min) {
+  return {config.h, config.theta, {config.alert_factor * r_min}, config.contact, config.solver};
 }
 
-RunConfig default_config() {
-  RunConfig config;
-  resolve_alert(config, config.pile.d_min / 2);
-  return config;
-}
-
-RunConfig load_config(const std::filesystem::path& file) {
+std::string config_file_text(const std::filesystem::path& file) {
   std::error_code error;
   std::ifstream in(file, std::ios::binary);
   if (!std::filesystem::is_regular_file(file, error) || !in)
     throw ConfigError(file.string(), 0, "", "cannot read the file");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw ConfigError(file.string(), 0, "", "cannot read the file");
-  return parse_config(text, file.string());
+  return text;
+}
+
+RunConfig load_config(const std::filesystem::path& file) {
+  return parse_config(config_file_text(file), file.string());
 }
 
 void validate(const RunConfig& config) {

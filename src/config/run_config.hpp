@@ -31,9 +31,12 @@ struct RunConfig {
   std::string name = "run";   // name of the run (its directory name)
   DepositionSettings pile;    // the deposited pile (unused when pile_file is set)
   std::string pile_file;      // empty: deposit a pile; else start from this saved pile
-  StepSettings step;          // h, θ, friction, solver; detection.alert is derived
   double gravity = 9.81;      // |g| [m/s²]
+  ContactLaw contact;         // friction coefficients
   double alert_factor = 0.1;  // alert distance = alert_factor × r_min [-]
+  double h = 2e-4;            // time step [s]
+  double theta = 0.5;         // θ of the θ-method [-]
+  SolverSettings solver;
   ProtocolSettings protocol;
   DetectorSettings detector;
   MeasureSettings measure;
@@ -59,9 +62,13 @@ class ConfigError : public std::runtime_error {
   std::string reason_;
 };
 
-// RunConfig{} with its derived alert distance resolved: the defaults (the `paper` preset).
-RunConfig default_config();
+// The defaults (the `paper` preset).
+inline RunConfig default_config() {
+  return {};
+}
 
+// The text of a configuration file; throws ConfigError when it cannot be read.
+std::string config_file_text(const std::filesystem::path& file);
 // Reads and checks a configuration file. A key that is absent takes its default, or the value
 // of the preset named by a top-level `preset = "..."`. Throws ConfigError.
 RunConfig load_config(const std::filesystem::path& file);
@@ -70,9 +77,9 @@ RunConfig parse_config(std::string_view toml_text, std::string_view file_name);
 // Checks a configuration built in code with the same rules; throws ConfigError.
 void validate(const RunConfig& config);
 
-// Sets config.step.detection.alert = alert_factor × r_min [m]. parse_config calls it with
-// r_min = pile.d_min / 2; a run starting from a saved pile calls it again with that pile's r_min.
-void resolve_alert(RunConfig& config, double r_min);
+// The settings of the time step, derived once where a run starts, when its pile is known: the
+// alert distance is alert_factor × r_min [m], r_min the smallest radius of the pile.
+StepSettings step_settings(const RunConfig& config, double r_min);
 
 // The complete default configuration (the `paper` preset): every key with a comment giving its
 // meaning and unit. parse_config of this text gives default_config() back exactly.

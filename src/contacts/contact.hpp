@@ -14,6 +14,13 @@
 
 namespace unjam {
 
+// The parameters of the contact law (SPEC §2.3), apart from how contacts are found: Coulomb
+// friction by the kind of pair, copied into each Contact at detection.
+struct ContactLaw {
+  double mu_grain = 0.5;  // Coulomb coefficient grain–grain [-]
+  double mu_wall = 0.5;   // Coulomb coefficient grain–wall [-]
+};
+
 enum class ContactStatus : std::uint8_t { open = 0, stick = 1, slide = 2 };
 
 struct Contact {

@@ -42,8 +42,8 @@ Contact disk_wall_contact(const Disks& d, Vec2 centre, const Box& box, Wall wall
 }  // namespace
 
 void detect_contacts(const Disks& disks, std::span<const double> x, std::span<const double> y,
-                     const Box& box, const DetectionSettings& s, BroadPhase& broad_phase,
-                     std::vector<Contact>& contacts) {
+                     const Box& box, const DetectionSettings& s, const ContactLaw& law,
+                     BroadPhase& broad_phase, std::vector<Contact>& contacts) {
   contacts.clear();
   const std::vector<double>& r = disks.r;
   for (const CandidatePair& p : broad_phase.find_pairs(x, y, r, s.alert)) {
@@ -51,13 +51,13 @@ void detect_contacts(const Disks& disks, std::span<const double> x, std::span<co
     const double dist = std::sqrt(dx * dx + dy * dy);
     const double gap = dist - r[p.i] - r[p.j];
     if (gap < s.alert)
-      add_disk_disk_contact(contacts, disks, dx, dy, dist, gap, p.i, p.j, s.mu_grain);
+      add_disk_disk_contact(contacts, disks, dx, dy, dist, gap, p.i, p.j, law.mu_grain);
   }
   for (Wall wall : kWalls) {
     for (std::int32_t i = 0; i < static_cast<std::int32_t>(disks.size()); ++i) {
       const Vec2 centre{x[i], y[i]};
       if (box.distance(wall, centre) - disks.r[i] < s.alert)
-        contacts.push_back(disk_wall_contact(disks, centre, box, wall, i, s.mu_wall));
+        contacts.push_back(disk_wall_contact(disks, centre, box, wall, i, law.mu_wall));
     }
   }
 }

@@ -13,9 +13,7 @@
 namespace unjam {
 
 struct DetectionSettings {
-  double alert = 0.0;    // a pair is a contact when its gap is below this [m]
-  double mu_grain = 0.5; // Coulomb coefficient grain–grain
-  double mu_wall = 0.5;  // Coulomb coefficient grain–wall
+  double alert = 0.0;  // a pair is a contact when its gap is below this [m]
 };
 
 // Body index of wall w in a system of n disks.
@@ -25,9 +23,10 @@ inline std::int32_t wall_body(std::size_t n_disks, Wall w) {
 
 // All contacts of the configuration (x, y) of `disks` (whose radii and masses are used), in
 // the order disk–disk by (a, b), then bottom, left and right wall contacts by disk index.
-// Impulses are zero; warm_start fills them.
+// Each contact takes its friction coefficient from `law`. Impulses are zero; warm_start fills
+// them.
 void detect_contacts(const Disks& disks, std::span<const double> x, std::span<const double> y,
-                     const Box& box, const DetectionSettings& settings, BroadPhase& broad_phase,
-                     std::vector<Contact>& contacts);
+                     const Box& box, const DetectionSettings& settings, const ContactLaw& law,
+                     BroadPhase& broad_phase, std::vector<Contact>& contacts);
 
 }  // namespace unjam

@@ -6,7 +6,7 @@
 #   hdf5     HDF5 files: snapshots, piles, contact tables, contact-problem dumps
 #   render   pictures (PNG) and ParaView files (VTP, PVD)
 # unjam_io gathers them for the run layer.
-add_library(unjam_files files/atomic_file.cpp)
+add_library(unjam_files files/atomic_file.cpp files/json_writer.cpp)
 target_include_directories(unjam_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/files)
 target_link_libraries(unjam_files PUBLIC unjam_core fmt::fmt)
 

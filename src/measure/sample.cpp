@@ -1,7 +1,6 @@
 #include "sample.hpp"
 
 #include <array>
-#include <stdexcept>
 #include <string_view>
 
 #include "coordination.hpp"
@@ -9,61 +8,12 @@
 #include "critical_fraction.hpp"
 #include "energy.hpp"
 #include "networks.hpp"
+#include "series_columns.hpp"
 
 namespace unjam {
 namespace {
 
-constexpr std::array<std::string_view, 38> kColumns = {"theta",
-                                                       "surface_slope",
-                                                       "nu",
-                                                       "nu_wall",
-                                                       "rc",
-                                                       "sigma_xx",
-                                                       "sigma_yy",
-                                                       "sigma_xy",
-                                                       "sigma_n",
-                                                       "sigma_t",
-                                                       "stress_ratio",
-                                                       "psi",
-                                                       "fabric_xx",
-                                                       "fabric_yy",
-                                                       "fabric_xy",
-                                                       "lambda",
-                                                       "phi",
-                                                       "strong_fraction",
-                                                       "stress_ratio_s",
-                                                       "psi_s",
-                                                       "phi_s",
-                                                       "lambda_s",
-                                                       "stress_ratio_w",
-                                                       "psi_w",
-                                                       "phi_w",
-                                                       "lambda_w",
-                                                       "volume",
-                                                       "eps_v",
-                                                       "c_window",
-                                                       "ek",
-                                                       "z",
-                                                       "z_norattlers",
-                                                       "wall_bottom_fx",
-                                                       "wall_bottom_fy",
-                                                       "wall_left_fx",
-                                                       "wall_left_fy",
-                                                       "wall_right_fx",
-                                                       "wall_right_fy"};
-
-// Appends values in column order; the name of each value is checked against kColumns, so the
-// names and the values cannot drift apart.
-struct Row {
-  std::vector<double> values;
-  void put(std::string_view name, double v) {
-    if (values.size() >= kColumns.size() || kColumns[values.size()] != name)
-      throw std::logic_error("sample column out of order: " + std::string(name));
-    values.push_back(v);
-  }
-};
-
-void put_network(Row& row, const NetworkObservables& o, std::string_view suffix) {
+void put_network(ColumnRow& row, const NetworkObservables& o, std::string_view suffix) {
   row.put(std::string("stress_ratio") += suffix, o.surface.ratio);
   row.put(std::string("psi") += suffix, o.surface.psi_deg);
   row.put(std::string("phi") += suffix, o.fabric_deg);
@@ -77,10 +27,6 @@ SampleReference sample_reference(const World& w, const MeasureSettings& s) {
   return {pile_volume(surface, w.box), interior_window(surface, w.box, w.disks.mean_diameter(), s)};
 }
 
-std::vector<std::string> sample_column_names() {
-  return {kColumns.begin(), kColumns.end()};
-}
-
 std::vector<double> measure_sample(const World& w, double h, const MeasureSettings& s,
                                    const SampleReference& ref) {
   const FreeSurface surface = free_surface(w.disks, w.box, s);
@@ -90,8 +36,7 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
   const NetworkSplit split = split_networks(w, surface, s);
   const Rect window =
       ref.window.empty() ? interior_window(surface, w.box, w.disks.mean_diameter(), s) : ref.window;
-  Row row;
-  row.values.reserve(kColumns.size());
+  ColumnRow row(ColumnKind::observable);
   row.put("theta", w.tilt_deg - surface.slope_deg);
   row.put("surface_slope", surface.slope_deg);
   row.put("nu", critical_fraction(w));
@@ -125,7 +70,7 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
     row.put(prefix + "_fx", walls[static_cast<int>(wall)].x);
     row.put(prefix + "_fy", walls[static_cast<int>(wall)].y);
   }
-  return row.values;
+  return row.take();
 }
 
 }  // namespace unjam

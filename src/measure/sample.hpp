@@ -1,5 +1,6 @@
 // The row of observables written every sample interval (SPEC §5): a pure function of the state.
-// The columns, their formulas, units and signs are listed in docs/observables.md.
+// The columns are those of kind observable in series_columns.hpp; their formulas, units and
+// signs are listed in docs/observables.md.
 #pragma once
 
 #include <string>
@@ -20,10 +21,8 @@ struct SampleReference {
 // V0 and the C window of `world`, to be taken when a protocol starts.
 SampleReference sample_reference(const World& world, const MeasureSettings& settings);
 
-// theta, surface_slope, nu, … in the order of measure_sample.
-std::vector<std::string> sample_column_names();
-
-// One row: every observable of the state; h [s] turns impulses into forces.
+// One row: the observable columns of series_columns(), in order; h [s] turns impulses into
+// forces.
 std::vector<double> measure_sample(const World& world, double h, const MeasureSettings& settings,
                                    const SampleReference& reference);
 

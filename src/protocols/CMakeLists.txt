@@ -1,3 +1,3 @@
-add_library(unjam_protocols deposition.cpp protocol.cpp protocol_runner.cpp)
+add_library(unjam_protocols deposition.cpp protocol.cpp protocol_catalogue.cpp protocol_runner.cpp)
 target_include_directories(unjam_protocols PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unjam_protocols PUBLIC unjam_solver unjam_measure)

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace unjam {
@@ -25,8 +26,34 @@ struct Segment {
 // Branch of a sample row: loading when |θ_g| increases, unloading when it decreases.
 enum class Branch : int { hold = 0, loading = 1, unloading = -1 };
 
+// What a run does to its pile after any settling (protocol.preset).
+enum class ProtocolPreset {
+  tilt,     // 0 → avalanche → rest
+  cycle,    // 0 → θ_rev → −θ_rev → θ_rev …, `cycles` times
+  relax,    // rotate to θ_stop, then hold
+  custom,   // the segments given
+  deposit,  // nothing: the pile's own settling only
+};
+
+// The preset's name in configuration files and summaries.
+constexpr std::string_view preset_name(ProtocolPreset preset) {
+  switch (preset) {
+    case ProtocolPreset::tilt:
+      return "tilt";
+    case ProtocolPreset::cycle:
+      return "cycle";
+    case ProtocolPreset::relax:
+      return "relax";
+    case ProtocolPreset::custom:
+      return "custom";
+    case ProtocolPreset::deposit:
+      return "deposit";
+  }
+  return "?";
+}
+
 struct ProtocolSettings {
-  std::string preset = "cycle";      // tilt | cycle | relax | custom | deposit (settle only)
+  ProtocolPreset preset = ProtocolPreset::cycle;
   double rate_deg_per_step = 0.001;  // tilt rate [°/step]
   double theta_rev = 18.0;           // cycle: reversal angle θ_rev [°]
   int cycles = 2;                    // cycle: number of cycles

@@ -6,9 +6,10 @@
 #include <cmath>
 
 #include "atomic_file.hpp"
+#include "json_writer.hpp"
 #include "pile_picture.hpp"
-#include "round_trip_text.hpp"
 #include "sample.hpp"
+#include "series_columns.hpp"
 #include "snapshot_hdf5.hpp"
 #include "surface.hpp"
 #include "vtk_writer.hpp"
@@ -23,25 +24,9 @@
 namespace unjam {
 namespace {
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::string s;
-  append_round_trip(s, v);
-  return s;
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 double sample_value(const World& world, const RunConfig& config, const std::string& column) {
-  const std::vector<std::string> names = sample_column_names();
-  const std::vector<double> values = measure_sample(world, config.step.h, config.measure, {});
+  const std::vector<std::string> names = column_names(ColumnKind::observable);
+  const std::vector<double> values = measure_sample(world, config.h, config.measure, {});
   const auto it = std::find(names.begin(), names.end(), column);
   return it == names.end() ? std::nan("") : values[it - names.begin()];
 }
@@ -78,38 +63,36 @@ void write_summary(const RunPaths& paths, const RunConfig& config, const World& 
                    const ProtocolState& protocol, const RunState& state,
                    const std::string& status) {
   const PileFigures pile = pile_figures(world, config);
-  std::string j = "{\n";
-  j += fmt::format("  \"name\": {},\n", json_string(config.name));
-  j += fmt::format("  \"protocol\": {},\n", json_string(config.protocol.preset));
-  j += fmt::format("  \"seed\": {},\n", config.pile.seed);
-  j += fmt::format("  \"pile_file\": {},\n", json_string(config.pile_file));
-  j += fmt::format("  \"status\": {},\n", json_string(status));
-  j += fmt::format("  \"steps\": {},\n", world.step);
-  j += fmt::format("  \"disks\": {},\n", world.disks.size());
-  j += fmt::format("  \"theta_a\": {},\n", json_number(protocol.theta_a));
-  j += fmt::format("  \"theta_r\": {},\n", json_number(protocol.theta_r));
-  j += fmt::format("  \"rearrangements\": {},\n", protocol.rearrangements);
-  j += fmt::format("  \"solid_fraction\": {},\n", json_number(pile.solid_fraction));
-  j += fmt::format("  \"coordination\": {},\n", json_number(pile.coordination));
-  j += fmt::format("  \"thickness\": {},\n", json_number(pile.thickness));
-  j += fmt::format("  \"unconverged_steps\": {},\n", state.unconverged_steps);
-  j += fmt::format("  \"max_overlap\": {},\n",
-                   json_number(state.max_overlap / world.disks.mean_diameter()));
-  j += fmt::format("  \"hash\": \"{:016x}\"\n", state_hash(world));
-  j += "}\n";
-  write_file_atomically(paths.summary(), j);
+  JsonObject j;
+  j.add("name", json_string(config.name))
+      .add("protocol", json_string(preset_name(config.protocol.preset)))
+      .add("seed", std::to_string(config.pile.seed))
+      .add("pile_file", json_string(config.pile_file))
+      .add("status", json_string(status))
+      .add("steps", std::to_string(world.step))
+      .add("disks", std::to_string(world.disks.size()))
+      .add("theta_a", json_number(protocol.theta_a))
+      .add("theta_r", json_number(protocol.theta_r))
+      .add("rearrangements", std::to_string(protocol.rearrangements))
+      .add("solid_fraction", json_number(pile.solid_fraction))
+      .add("coordination", json_number(pile.coordination))
+      .add("thickness", json_number(pile.thickness))
+      .add("unconverged_steps", std::to_string(state.unconverged_steps))
+      .add("max_overlap", json_number(state.max_overlap / world.disks.mean_diameter()))
+      .add("hash", fmt::format("\"{:016x}\"", state_hash(world)));
+  write_file_atomically(paths.summary(), j.block() + "\n");
 }
 
 void write_provenance(const RunPaths& paths, const RunConfig& config) {
-  std::string j = "{\n";
-  j += fmt::format("  \"program\": \"unjam\",\n  \"version\": \"{}\",\n", UNJAM_VERSION);
-  j += fmt::format("  \"git_revision\": {},\n", json_string(UNJAM_GIT_REVISION));
-  j += fmt::format("  \"compiler\": {},\n", json_string(__VERSION__));
-  j += fmt::format("  \"flags\": {},\n", json_string(UNJAM_CXX_FLAGS));
-  j += "  \"threads\": 1,\n";
-  j += fmt::format("  \"seed\": {}\n", config.pile.seed);
-  j += "}\n";
-  write_file_atomically(paths.provenance(), j);
+  JsonObject j;
+  j.add("program", json_string("unjam"))
+      .add("version", json_string(UNJAM_VERSION))
+      .add("git_revision", json_string(UNJAM_GIT_REVISION))
+      .add("compiler", json_string(__VERSION__))
+      .add("flags", json_string(UNJAM_CXX_FLAGS))
+      .add("threads", "1")
+      .add("seed", std::to_string(config.pile.seed));
+  write_file_atomically(paths.provenance(), j.block() + "\n");
 }
 
 }  // namespace unjam

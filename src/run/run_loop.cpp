@@ -9,6 +9,7 @@
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "run_files.hpp"
+#include "series_columns.hpp"
 #include "snapshot_hdf5.hpp"
 
 namespace unjam {
@@ -18,16 +19,14 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::vector<std::string> series_columns() {
-  std::vector<std::string> c{"step", "time", "theta_g", "segment", "branch", "cycle"};
-  for (const std::string& name : sample_column_names()) c.push_back(name);
-  for (const char* name : {"sweeps", "converged", "max_overlap", "open", "stick", "slide"})
-    c.emplace_back(name);
-  return c;
-}
-
 const std::vector<std::string> kTimingColumns{"step",     "wall_seconds", "step_ms",
                                               "sweep_ms", "sweeps",       "contacts"};
+
+// r_min of the alert distance: the lower bound d_min / 2 of a deposited pile's radii, the
+// smallest radius of a loaded pile.
+double alert_radius(const RunConfig& c, const World& w) {
+  return c.pile_file.empty() ? c.pile.d_min / 2 : w.disks.min_radius();
+}
 
 bool crossed(double before, double after, double angle) {
   return (before < angle && after >= angle) || (before > angle && after <= angle);
@@ -56,6 +55,7 @@ void RunLoop::start() {
     resume_from_checkpoint();
   else
     start_fresh();
+  step_ = step_settings(config_, alert_radius(config_, world_));
 }
 
 void RunLoop::start_fresh() {
@@ -74,12 +74,11 @@ void RunLoop::start_fresh() {
     world_.time = 0.0;
     world_.tilt_deg = 0.0;
     world_.gravity = config_.gravity;
-    resolve_alert(config_, world_.disks.min_radius());
     log_->info("loaded pile {} ({} disks)", config_.pile_file, world_.disks.size());
   }
   std::filesystem::create_directories(paths_.snapshots());
   std::filesystem::create_directories(paths_.pictures());
-  series_.emplace(SeriesWriter::create(paths_.series(), series_columns()));
+  series_.emplace(SeriesWriter::create(paths_.series(), column_names()));
   timing_.emplace(SeriesWriter::create(paths_.timing(), kTimingColumns));
   take_reference_if_due();
   write_sample(nullptr);
@@ -92,8 +91,7 @@ void RunLoop::resume_from_checkpoint() {
   world_ = std::move(ck.world);
   state_ = decode_run_state(ck.run_state);
   protocol_.restore(state_.protocol);
-  if (!config_.pile_file.empty()) resolve_alert(config_, world_.disks.min_radius());
-  series_.emplace(SeriesWriter::resume(paths_.series(), series_columns(), state_.series_bytes));
+  series_.emplace(SeriesWriter::resume(paths_.series(), column_names(), state_.series_bytes));
   timing_.emplace(SeriesWriter::resume(paths_.timing(), kTimingColumns, state_.timing_bytes));
   log_->info("resumed at step {} (θg {:.4f}°) from checkpoint generation {}", world_.step,
              world_.tilt_deg, ck.generation);
@@ -110,25 +108,36 @@ void RunLoop::take_reference_if_due() {
   state_.reference_taken = true;
 }
 
-void RunLoop::write_sample(const StepStats* st) {
+std::vector<double> RunLoop::index_columns() const {
   const SampleLabels l = protocol_.labels(world_);
-  std::vector<double> row{static_cast<double>(world_.step),
-                          world_.time,
-                          world_.tilt_deg,
-                          static_cast<double>(l.segment),
-                          static_cast<double>(l.branch),
-                          static_cast<double>(l.cycle)};
-  for (double v : measure_sample(world_, config_.step.h, config_.measure, state_.reference))
+  ColumnRow row(ColumnKind::index);
+  row.put("step", static_cast<double>(world_.step));
+  row.put("time", world_.time);
+  row.put("theta_g", world_.tilt_deg);
+  row.put("segment", static_cast<double>(l.segment));
+  row.put("branch", static_cast<double>(l.branch));
+  row.put("cycle", static_cast<double>(l.cycle));
+  return row.take();
+}
+
+// The statistics of the step `st`; without a step (the first row, the last after the loop), a
+// converged solve with no sweep and the overlap of the current state.
+std::vector<double> RunLoop::solver_columns(const StepStats* st) const {
+  ColumnRow row(ColumnKind::solver);
+  row.put("sweeps", st ? static_cast<double>(st->solve.sweeps) : 0.0);
+  row.put("converged", !st || st->solve.converged ? 1.0 : 0.0);
+  row.put("max_overlap", (st ? st->max_overlap : max_overlap(world_)) / world_.disks.mean_diameter());
+  row.put("open", st ? static_cast<double>(st->solve.open) : 0.0);
+  row.put("stick", st ? static_cast<double>(st->solve.stick) : 0.0);
+  row.put("slide", st ? static_cast<double>(st->solve.slide) : 0.0);
+  return row.take();
+}
+
+void RunLoop::write_sample(const StepStats* st) {
+  std::vector<double> row = index_columns();
+  for (double v : measure_sample(world_, config_.h, config_.measure, state_.reference))
     row.push_back(v);
-  const double dbar = world_.disks.mean_diameter();
-  if (st) {
-    for (double v : {static_cast<double>(st->solve.sweeps), st->solve.converged ? 1.0 : 0.0,
-                     st->max_overlap / dbar, static_cast<double>(st->solve.open),
-                     static_cast<double>(st->solve.stick), static_cast<double>(st->solve.slide)})
-      row.push_back(v);
-  } else {
-    for (double v : {0.0, 1.0, max_overlap(world_) / dbar, 0.0, 0.0, 0.0}) row.push_back(v);
-  }
+  for (double v : solver_columns(st)) row.push_back(v);
   series_->write_row(row);
 }
 
@@ -149,7 +158,7 @@ void RunLoop::snapshot_if_due() {
 }
 
 void RunLoop::write_snapshot(const std::string& stem) {
-  write_snapshot_files(paths_, stem, world_, config_.step.h, config_.output.pictures);
+  write_snapshot_files(paths_, stem, world_, config_.h, config_.output.pictures);
   state_.snapshots.push_back({world_.step, world_.time, world_.tilt_deg, stem});
   write_collection(paths_, state_.snapshots);
 }
@@ -193,7 +202,7 @@ RunOutcome RunLoop::run() {
     }
     if (!protocol_.prepare_step(world_)) break;
     take_reference_if_due();
-    const StepStats st = stepper_.step(world_, config_.step);
+    const StepStats st = stepper_.step(world_, step_);
     protocol_.after_step(world_);
     state_.max_overlap = std::max(state_.max_overlap, st.max_overlap);
     if (!st.solve.converged && ++state_.unconverged_steps <= 10)
@@ -227,7 +236,7 @@ void RunLoop::finish(RunOutcome& outcome) {
   write_checkpoint();
   if (world_.step % config_.output.sample_every != 0) write_sample(nullptr);
   write_snapshot(fmt::format("step{:09d}", world_.step));
-  if (config_.pile_file.empty()) write_pile(paths_, world_, config_.step.h);
+  if (config_.pile_file.empty()) write_pile(paths_, world_, config_.h);
   write_summary(paths_, config_, world_, protocol_.state(), state_, "complete");
   log_->info("complete: {} steps, {} unconverged, max overlap {:.3g} d", world_.step,
              state_.unconverged_steps, state_.max_overlap / world_.disks.mean_diameter());

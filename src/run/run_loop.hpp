@@ -30,6 +30,8 @@ class RunLoop {
   void start_fresh();
   void resume_from_checkpoint();
   void take_reference_if_due();
+  std::vector<double> index_columns() const;
+  std::vector<double> solver_columns(const StepStats* stats) const;
   void write_sample(const StepStats* stats);
   void write_timing(const StepStats* stats);
   void snapshot_if_due();
@@ -43,6 +45,7 @@ class RunLoop {
   RunOptions options_;
   std::shared_ptr<spdlog::logger> log_;
   World world_;
+  StepSettings step_;  // derived from config_ once the pile is known (start)
   MoreauJean stepper_;
   ProtocolRunner protocol_;
   RunState state_;

@@ -76,7 +76,8 @@ StepStats MoreauJean::step(World& w, const StepSettings& s) {
   };
   predict(w, s);
   lap(Stage::predict);
-  detect_contacts(w.disks, xm_, ym_, w.box, swept_detection(w, s), broad_phase_, problem_.contacts);
+  detect_contacts(w.disks, xm_, ym_, w.box, swept_detection(w, s), s.law, broad_phase_,
+                  problem_.contacts);
   lap(Stage::detect);
   stats.warm_started = warm_start(w.contacts, problem_.contacts);
   stats.contacts = problem_.contacts.size();

@@ -21,7 +21,8 @@ namespace unjam {
 struct StepSettings {
   double h = 2e-4;              // time step [s]
   double theta = 0.5;           // θ of the θ-method [-]
-  DetectionSettings detection;  // alert distance [m] and friction coefficients
+  DetectionSettings detection;  // alert distance [m]
+  ContactLaw law;               // friction coefficients
   SolverSettings solver;
 };
 

@@ -168,21 +168,19 @@ void expect_invalid(const RunConfig& config, const std::string& error) {
 TEST(ConfigErrors, ValidateChecksConfigsBuiltInCode) {
   EXPECT_NO_THROW(validate(default_config()));
   RunConfig c = default_config();
-  c.step.solver.tol = 0;
+  c.solver.tol = 0;
   expect_invalid(c, "error: solver.tol: must be > 0");
   c = default_config();
-  c.protocol.preset = "cycel";
-  expect_invalid(c, "error: protocol.preset: unknown protocol 'cycel'; did you mean 'cycle'?");
+  c.protocol.preset = static_cast<ProtocolPreset>(99);
+  expect_invalid(c, "error: protocol.preset: unknown protocol '?'; expected one of: tilt, cycle, "
+                    "relax, custom, deposit");
   c = default_config();
-  c.protocol.preset = "custom";
+  c.protocol.preset = ProtocolPreset::custom;
   c.protocol.segments = {{SegmentKind::rotate, 10.0, 0.01, 0}, {SegmentKind::hold, 0.0, 0.0, 0}};
   expect_invalid(c, "error: protocol.segments[1].steps: must be >= 1");
   c = default_config();
   c.pile.seed = ~std::uint64_t{0};
   expect_invalid(c, "error: pile.seed: must be <= 9223372036854775807");
-  // RunConfig{} has no alert distance until resolve_alert has run.
-  expect_invalid(RunConfig{},
-                 "error: step.detection.alert: must be > 0 (set it with resolve_alert)");
 }
 
 }  // namespace

@@ -39,12 +39,11 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.pile.column_fraction, b.pile.column_fraction);
   EXPECT_EQ(a.pile.seed, b.pile.seed);
   EXPECT_EQ(a.pile.max_steps, b.pile.max_steps);
-  EXPECT_EQ(a.step.h, b.step.h);
-  EXPECT_EQ(a.step.theta, b.step.theta);
-  EXPECT_EQ(a.step.detection.alert, b.step.detection.alert);
-  EXPECT_EQ(a.step.detection.mu_grain, b.step.detection.mu_grain);
-  EXPECT_EQ(a.step.detection.mu_wall, b.step.detection.mu_wall);
-  const SolverSettings &sa = a.step.solver, &sb = b.step.solver;
+  EXPECT_EQ(a.h, b.h);
+  EXPECT_EQ(a.theta, b.theta);
+  EXPECT_EQ(a.contact.mu_grain, b.contact.mu_grain);
+  EXPECT_EQ(a.contact.mu_wall, b.contact.mu_wall);
+  const SolverSettings &sa = a.solver, &sb = b.solver;
   EXPECT_EQ(sa.norm, sb.norm);
   EXPECT_EQ(sa.tol, sb.tol);
   EXPECT_EQ(sa.check_every, sb.check_every);
@@ -107,12 +106,17 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
   EXPECT_EQ(keys, 51);
 }
 
-// The alert distance is derived: 0.1 × r_min = 0.1 × 1 mm. One rounded product: 1 ulp.
+// The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
+// product: 1 ulp. The other step settings are the configuration's own.
 TEST(ConfigRoundTrip, AlertDistanceIsDerivedFromTheSmallestRadius) {
-  const RunConfig c = parse_config("[pile]\nd_min = 0.002\n", "alert.toml");
-  EXPECT_NEAR(c.step.detection.alert, 1e-4, 1e-4 * 2.3e-16);
+  const RunConfig c = parse_config("[time]\nh = 1e-4\n[contact]\nmu_wall = 0.25\n", "a.toml");
+  const StepSettings s = step_settings(c, 1e-3);
+  EXPECT_NEAR(s.detection.alert, 1e-4, 1e-4 * 2.3e-16);
+  EXPECT_EQ(s.h, 1e-4);
+  EXPECT_EQ(s.law.mu_wall, 0.25);
+  EXPECT_EQ(s.law.mu_grain, 0.5);
   const RunConfig wider = parse_config("[contact]\nalert_factor = 0.25\n", "alert.toml");
-  EXPECT_NEAR(wider.step.detection.alert, 2.5e-4, 2.5e-4 * 2.3e-16);
+  EXPECT_NEAR(step_settings(wider, 1e-3).detection.alert, 2.5e-4, 2.5e-4 * 2.3e-16);
 }
 
 // presets/paper.toml was written from the SPEC's numbers; the struct defaults from the headers.
@@ -157,7 +161,7 @@ TEST(ConfigPresets, FileOverridesItsPreset) {
   RunConfig expected = parse_config(*preset_toml("quick"), "quick.toml");
   expected.name = "q1";
   expected.pile.disks = 500;
-  expected.protocol.preset = "tilt";
+  expected.protocol.preset = ProtocolPreset::tilt;
   expect_same(c, expected);
 }
 
@@ -177,13 +181,12 @@ RunConfig awkward_config() {
             0.123456789012345678,
             9223372036854775807u,
             1};
-  c.step.h = 1e-4 / 3;
-  c.step.theta = 0.5000000000000001;
-  c.step.detection.mu_grain = 0.3;
-  c.step.detection.mu_wall = 0.0;
-  c.step.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, 7,   70001,
-                   1.9999999999999998,    true,          42u, true};
-  c.protocol.preset = "custom";
+  c.h = 1e-4 / 3;
+  c.theta = 0.5000000000000001;
+  c.contact.mu_grain = 0.3;
+  c.contact.mu_wall = 0.0;
+  c.solver = {ConvergenceNorm::maxm, 5e-324 * 1e10, 7, 70001, 1.9999999999999998, true, 42u, true};
+  c.protocol.preset = ProtocolPreset::custom;
   c.protocol.rate_deg_per_step = 0.0003;
   c.protocol.segments = {{SegmentKind::settle, 0.0, 0.0, 0},
                          {SegmentKind::rotate, -17.999999999999996, 1.0 / 7.0, 0},
@@ -193,7 +196,6 @@ RunConfig awkward_config() {
   c.detector = {0.02, 1.5, 777, 0.25, 3e-7, 1.7976931348623157e-300, 1};
   c.measure = {0.07999999999999999, CorrelationMethod::clusters, 2.5, 0.75, 3.25, 0.0};
   c.output = {1, {-89.99999999999999, 0.0, 1e-7, 45.5}, 1000, false, 0.5, 1e300};
-  resolve_alert(c, c.pile.d_min / 2);
   return c;
 }
 
@@ -209,7 +211,7 @@ TEST(ConfigRoundTrip, ResolvedTextGivesTheConfigBack) {
 TEST(ConfigRoundTrip, EveryProtocolPresetIsAccepted) {
   for (const char* preset : {"tilt", "cycle", "relax", "deposit"}) {
     const std::string text = "[protocol]\npreset = \"" + std::string(preset) + "\"\n";
-    EXPECT_EQ(parse_config(text, "run.toml").protocol.preset, preset);
+    EXPECT_EQ(preset_name(parse_config(text, "run.toml").protocol.preset), preset);
   }
 }
 

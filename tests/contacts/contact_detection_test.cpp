@@ -25,7 +25,7 @@ TEST(ContactDetection, DiskDiskFrameGapAndW) {
   Box box{0.1};
   BroadPhase bp;
   std::vector<Contact> contacts;
-  detect_contacts(d, d.x, d.y, box, {1e-3, 0.3, 0.7}, bp, contacts);
+  detect_contacts(d, d.x, d.y, box, {1e-3}, {0.3, 0.7}, bp, contacts);
   ASSERT_EQ(contacts.size(), 1u);
   const Contact& c = contacts[0];
   EXPECT_EQ(c.a, 0);
@@ -58,7 +58,7 @@ TEST(ContactDetection, WallContactsInOrder) {
   Box box{L};
   BroadPhase bp;
   std::vector<Contact> contacts;
-  detect_contacts(d, d.x, d.y, box, {alert, 0.5, 0.25}, bp, contacts);
+  detect_contacts(d, d.x, d.y, box, {alert}, {0.5, 0.25}, bp, contacts);
   struct Expected {
     std::int32_t a, b;
     double nx, ny, gap;
@@ -97,7 +97,7 @@ TEST(ContactDetection, UsesTheGivenConfiguration) {
   Box box{0.1};
   BroadPhase bp;
   std::vector<Contact> contacts;
-  detect_contacts(d, x, y, box, {2e-4, 0.5, 0.5}, bp, contacts);
+  detect_contacts(d, x, y, box, {2e-4}, {0.5, 0.5}, bp, contacts);
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_NEAR(contacts[0].gap, 1e-4, 1e-17);
 }

@@ -19,8 +19,8 @@ namespace {
 StepSettings paper_step(const World& w) {
   StepSettings s;  // h = 2e-4 s, θ = 1/2
   s.detection.alert = 0.1 * w.disks.min_radius();
-  s.detection.mu_grain = 0.5;
-  s.detection.mu_wall = 0.5;
+  s.law.mu_grain = 0.5;
+  s.law.mu_wall = 0.5;
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "sample.hpp"
+#include "series_columns.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,7 @@ namespace unjam {
 namespace {
 
 double column(const std::vector<double>& row, const std::string& name) {
-  const std::vector<std::string> names = sample_column_names();
+  const std::vector<std::string> names = column_names(ColumnKind::observable);
   for (std::size_t k = 0; k < names.size(); ++k)
     if (names[k] == name) return row[k];
   ADD_FAILURE() << "no column " << name;
@@ -63,7 +64,7 @@ TEST(Sample, ColumnNamesAreTheAgreedOnesInOrder) {
                                              "wall_left_fy",
                                              "wall_right_fx",
                                              "wall_right_fy"};
-  EXPECT_EQ(sample_column_names(), expected);
+  EXPECT_EQ(column_names(ColumnKind::observable), expected);
 }
 
 // A row of the static two-layer pile: its size, θ = θ_g − surface slope, V and ε_V against a
@@ -72,7 +73,7 @@ TEST(Sample, RowHoldsTheObservablesOfTheState) {
   World w = test::two_layer_pile(12.0, test::kH);
   const MeasureSettings s;
   const std::vector<double> row = measure_sample(w, test::kH, s, {});
-  ASSERT_EQ(row.size(), sample_column_names().size());
+  ASSERT_EQ(row.size(), column_names(ColumnKind::observable).size());
   const FreeSurface surface = free_surface(w.disks, w.box, s);
   const double volume = pile_volume(surface, w.box);
   EXPECT_DOUBLE_EQ(column(row, "theta"), 12.0 - surface.slope_deg);

@@ -33,7 +33,7 @@ std::vector<Row> drive(ProtocolRunner& runner, World& w, int cap = 100000) {
 
 TEST(BuildSegments, CyclePreset) {
   ProtocolSettings p;
-  p.preset = "cycle";
+  p.preset = ProtocolPreset::cycle;
   p.theta_rev = 18;
   p.cycles = 2;
   p.final_avalanche = true;
@@ -50,7 +50,7 @@ TEST(BuildSegments, CyclePreset) {
 
 TEST(ProtocolRunner, CycleFollowsTheScheduleRowByRow) {
   ProtocolSettings p;
-  p.preset = "cycle";
+  p.preset = ProtocolPreset::cycle;
   p.theta_rev = 2.0;
   p.cycles = 2;
   p.rate_deg_per_step = 0.5;
@@ -85,7 +85,7 @@ TEST(ProtocolRunner, CycleFollowsTheScheduleRowByRow) {
 
 TEST(ProtocolRunner, RelaxRotatesThenHolds) {
   ProtocolSettings p;
-  p.preset = "relax";
+  p.preset = ProtocolPreset::relax;
   p.theta_stop = 1.0;
   p.rate_deg_per_step = 0.3;
   p.hold_steps = 5;
@@ -107,7 +107,7 @@ TEST(ProtocolRunner, AvalancheOnsetAndRestFromTheEnergy) {
   // Onset when E_k per grain exceeds the threshold and rises; θ_a is θ_g then; rest when
   // E_k falls below rest_energy; θ_r = θ_g − surface slope (a single flat disk: slope 0).
   ProtocolSettings p;
-  p.preset = "tilt";
+  p.preset = ProtocolPreset::tilt;
   p.rate_deg_per_step = 0.25;
   DetectorSettings det;
   det.avalanche_min_drop = 0.0;  // a lone disk's slope never drops: every event counts
@@ -147,7 +147,7 @@ TEST(ProtocolRunner, SurfaceDisplacementWithinAWindowIsAnOnsetCreepIsNot) {
     w.box.length = 40 * d;
     for (int k = 0; k < 40; ++k) w.disks.add({(k + 0.5) * d, r}, r, 2600);
     ProtocolSettings p;
-    p.preset = "tilt";
+    p.preset = ProtocolPreset::tilt;
     p.rate_deg_per_step = 0.01;
     DetectorSettings det;
     det.avalanche_window = 100;
@@ -179,7 +179,7 @@ namespace {
 // since a lone disk's slope never drops).
 TEST(ProtocolRunner, EventWithoutSlopeDropIsARearrangementAndTheRotationResumes) {
   ProtocolSettings p;
-  p.preset = "tilt";
+  p.preset = ProtocolPreset::tilt;
   p.rate_deg_per_step = 0.25;
   p.theta_max = 10.0;
   DetectorSettings det;  // avalanche_min_drop = 1°

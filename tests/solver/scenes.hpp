@@ -19,8 +19,8 @@ constexpr double kDMax = 3e-3;  // [m]
 inline StepSettings paper_settings(double r_min, double mu) {
   StepSettings s;
   s.detection.alert = 0.1 * r_min;
-  s.detection.mu_grain = mu;
-  s.detection.mu_wall = mu;
+  s.law.mu_grain = mu;
+  s.law.mu_wall = mu;
   return s;
 }
 

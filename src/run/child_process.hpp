@@ -1,0 +1,17 @@
+// Child processes, started without a shell: the program and its arguments go to posix_spawn as
+// they are, so no path or name is ever interpreted by /bin/sh.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace unjam {
+
+// Runs argv[0] (a path) with arguments argv[1..], its environment this process's with the
+// "NAME=value" entries of `environment` set on top, and waits for it (retrying waitpid on EINTR,
+// so a signal to this process does not lose the child). Returns its exit code, or 128 + the
+// signal number when a signal ended it. Throws IoError when it cannot be started or waited for.
+int run_process(const std::vector<std::string>& argv,
+                const std::vector<std::string>& environment = {});
+
+}  // namespace unjam
