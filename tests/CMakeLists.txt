@@ -13,3 +13,7 @@ foreach(area core model contacts solver measure protocols config io run python c
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Formatting: every C++ file of the tree as clang-format writes it (.clang-format).
+add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(clang_format PROPERTIES LABELS format TIMEOUT 120)

@@ -1,7 +1,7 @@
-// The schemas of the run configuration and of the ensemble file, written once: every table and key in file order, with
-// the member it fills, its allowed range and its comment (meaning [unit]). The parser, the
-// checker and the writers are visitors walked over this list, so a key added here is parsed,
-// checked and printed everywhere.
+// The schemas of the run configuration and of the ensemble file, written once: every table and key
+// in file order, with the member it fills, its allowed range and its comment (meaning [unit]). The
+// parser, the checker and the writers are visitors walked over this list, so a key added here is
+// parsed, checked and printed everywhere.
 //
 // A visitor V provides
 //   void table(std::string_view name, std::string_view comment);   // "" = top level
@@ -106,8 +106,7 @@ void visit_pile_fields(RunConfig& c, V& v) {
 template <class V>
 void visit_step_fields(RunConfig& c, V& v) {
   v.table("contact", "contact law and detection");
-  v.field("mu_grain", c.contact.mu_grain, non_negative,
-          "friction coefficient grain-grain [-]");
+  v.field("mu_grain", c.contact.mu_grain, non_negative, "friction coefficient grain-grain [-]");
   v.field("mu_wall", c.contact.mu_wall, non_negative, "friction coefficient grain-wall [-]");
   v.field("alert_factor", c.alert_factor, positive,
           "alert distance = alert_factor x r_min: pairs closer than it are contacts [-]");

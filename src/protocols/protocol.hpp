@@ -66,13 +66,13 @@ struct ProtocolSettings {
 
 // Thresholds of the avalanche and rest detectors (SPEC §4); energies per grain / (m̄ g d̄).
 struct DetectorSettings {
-  double avalanche_energy = 1e-2;       // onset: E_k above this and still rising
-  double avalanche_displacement = 1.0;  // or median surface-grain displacement above this [d̄]
-  std::int64_t avalanche_window = 1000; // ... within this many steps
-  double avalanche_min_drop = 1.0;      // slope drop onset → rest that makes an avalanche [°]
-  double rest_energy = 1e-6;            // rest after an avalanche: E_k below this
-  double settle_energy = 1e-8;          // rest of a deposition: E_k below this ...
-  std::int64_t settle_steps = 1000;     // ... for this many consecutive steps
+  double avalanche_energy = 1e-2;        // onset: E_k above this and still rising
+  double avalanche_displacement = 1.0;   // or median surface-grain displacement above this [d̄]
+  std::int64_t avalanche_window = 1000;  // ... within this many steps
+  double avalanche_min_drop = 1.0;       // slope drop onset → rest that makes an avalanche [°]
+  double rest_energy = 1e-6;             // rest after an avalanche: E_k below this
+  double settle_energy = 1e-8;           // rest of a deposition: E_k below this ...
+  std::int64_t settle_steps = 1000;      // ... for this many consecutive steps
 };
 
 // The segments of a preset: tilt = [avalanche]; cycle = 0 → θ_rev → −θ_rev → θ_rev … (n cycles,

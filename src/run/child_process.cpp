@@ -40,12 +40,10 @@ int run_process(const std::vector<std::string>& argv, const std::vector<std::str
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, args.front().c_str(), nullptr, nullptr,
                                   pointers(args).data(), pointers(env).data());
-  if (spawned != 0)
-    throw IoError("cannot start " + args.front() + ": " + std::strerror(spawned));
+  if (spawned != 0) throw IoError("cannot start " + args.front() + ": " + std::strerror(spawned));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR)
-      throw IoError("waiting for " + args.front() + ": " + std::strerror(errno));
+    if (errno != EINTR) throw IoError("waiting for " + args.front() + ": " + std::strerror(errno));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }

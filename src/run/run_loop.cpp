@@ -126,7 +126,8 @@ std::vector<double> RunLoop::solver_columns(const StepStats* st) const {
   ColumnRow row(ColumnKind::solver);
   row.put("sweeps", st ? static_cast<double>(st->solve.sweeps) : 0.0);
   row.put("converged", !st || st->solve.converged ? 1.0 : 0.0);
-  row.put("max_overlap", (st ? st->max_overlap : max_overlap(world_)) / world_.disks.mean_diameter());
+  row.put("max_overlap",
+          (st ? st->max_overlap : max_overlap(world_)) / world_.disks.mean_diameter());
   row.put("open", st ? static_cast<double>(st->solve.open) : 0.0);
   row.put("stick", st ? static_cast<double>(st->solve.stick) : 0.0);
   row.put("slide", st ? static_cast<double>(st->solve.slide) : 0.0);

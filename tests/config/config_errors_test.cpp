@@ -172,8 +172,9 @@ TEST(ConfigErrors, ValidateChecksConfigsBuiltInCode) {
   expect_invalid(c, "error: solver.tol: must be > 0");
   c = default_config();
   c.protocol.preset = static_cast<ProtocolPreset>(99);
-  expect_invalid(c, "error: protocol.preset: unknown protocol '?'; expected one of: tilt, cycle, "
-                    "relax, custom, deposit");
+  expect_invalid(c,
+                 "error: protocol.preset: unknown protocol '?'; expected one of: tilt, cycle, "
+                 "relax, custom, deposit");
   c = default_config();
   c.protocol.preset = ProtocolPreset::custom;
   c.protocol.segments = {{SegmentKind::rotate, 10.0, 0.01, 0}, {SegmentKind::hold, 0.0, 0.0, 0}};

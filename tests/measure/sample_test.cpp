@@ -1,5 +1,4 @@
 #include "sample.hpp"
-#include "series_columns.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +9,7 @@
 #include "coordination.hpp"
 #include "critical_fraction.hpp"
 #include "measure_scenes.hpp"
+#include "series_columns.hpp"
 #include "static_scenes.hpp"
 #include "stress.hpp"
 

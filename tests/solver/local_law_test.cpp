@@ -128,8 +128,7 @@ TEST(LocalLaw, SingleContactSolveMatchesKinematicsAndNewtonEuler) {
     d.add({0.05 + dist * std::cos(angle), 0.05 + dist * std::sin(angle)}, rb, 2600);
     std::vector<Contact> contacts;
     BroadPhase bp;
-    detect_contacts(d, d.x, d.y, Box{0.1}, {1.5e-4}, {rng.uniform(0.0, 1.0), 0.5}, bp,
-                    contacts);
+    detect_contacts(d, d.x, d.y, Box{0.1}, {1.5e-4}, {rng.uniform(0.0, 1.0), 0.5}, bp, contacts);
     ASSERT_EQ(contacts.size(), 1u);
     ContactProblem problem;
     problem.h = 2e-4;

@@ -1,8 +1,8 @@
 #include "json_writer.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "round_trip_text.hpp"
 

@@ -1,0 +1,2 @@
+# The run layer's pure parts: the plan of an ensemble and its index.
+unjam_add_test(run_tests SOURCES ensemble_plan_test.cpp LIBS unjam_run LABELS run)
