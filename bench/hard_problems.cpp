@@ -116,6 +116,20 @@ std::vector<Method> methods() {
   SolverSettings backward = adaptive;
   backward.order = SweepOrder::backward;
   m.push_back({"backward", backward});
+  SolverSettings symmetric = adaptive;
+  symmetric.order = SweepOrder::symmetric;
+  m.push_back({"symmetric", symmetric});
+  SolverSettings shuffled = backward;
+  shuffled.shuffle = true;
+  m.push_back({"shuffle", shuffled});
+  for (int every : {50, 200}) {
+    SolverSettings scrambled = backward;
+    scrambled.scramble_every = every;
+    m.push_back({fmt::format("backward_scramble{}", every), scrambled});
+  }
+  SolverSettings relaxed = backward;
+  relaxed.relaxation = 1.2;
+  m.push_back({"backward_w1.2", relaxed});
   return m;
 }
 

@@ -8,8 +8,12 @@ function(unjam_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(area core contacts solver measure protocols io run python cli)
+foreach(area core model contacts solver measure protocols config io run python cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Formatting: every C++ file of the tree as clang-format writes it (.clang-format).
+add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(clang_format PROPERTIES LABELS format TIMEOUT 120)

@@ -23,12 +23,17 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // The visiting order of SPEC §2.4: the contacts' own order, or a seeded Fisher–Yates shuffle.
-void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uint32_t>& order) {
+void shuffled_order(std::size_t n, std::uint64_t seed, std::vector<std::uint32_t>& order) {
   order.resize(n);
   std::iota(order.begin(), order.end(), 0u);
-  if (!s.shuffle) return;
-  Rng rng(s.shuffle_seed);
+  Rng rng(seed);
   for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+}
+
+void visiting_order(std::size_t n, const SolverSettings& s, std::vector<std::uint32_t>& order) {
+  if (s.shuffle) return shuffled_order(n, s.shuffle_seed, order);
+  order.resize(n);
+  std::iota(order.begin(), order.end(), 0u);
 }
 
 // Schedule of the sweep. Gauss–Seidel visits the contacts one after the other in the visiting
@@ -289,6 +294,21 @@ class CheckSchedule {
   double last_eta_ = 0.0;
 };
 
+// LMGC90's scramble: a new seeded random visiting order, the impulses carried over (the
+// velocities are consistent with them and stay). The schedule of this order is not kept for
+// the next solve.
+template <int W>
+void scramble(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks, int sweeps,
+              SolverWorkspace& ws, SolveStats& stats) {
+  unpack<W>(ws, p, stats);
+  shuffled_order(p.contacts.size(), mix_seed(s.shuffle_seed, static_cast<std::uint64_t>(sweeps)),
+                 ws.order);
+  schedule(p, n_disks, W, ws);
+  assign_lanes<W>(p.contacts.size(), ws);
+  pack<W>(p, n_disks, ws);
+  ws.layout_lanes = 0;
+}
+
 bool backward_sweep(SweepOrder order, int sweep) {
   return order == SweepOrder::backward || (order == SweepOrder::symmetric && sweep % 2 == 1);
 }
@@ -315,9 +335,14 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
     const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
-    for (int k = 0; k < batch; ++k, ++stats.sweeps)
+    for (int k = 0; k < batch; ++k, ++stats.sweeps) {
+      if (s.scramble_every > 0 && stats.sweeps > 0 && stats.sweeps % s.scramble_every == 0) {
+        scramble<W>(p, s, n_disks, stats.sweeps, ws, stats);
+        packed = packets<W>(ws).data();
+      }
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
+    }
     const auto t1 = Clock::now();
     stats.norms = check<W>(p, ws, s.tol);
     ++stats.checks;

@@ -40,6 +40,7 @@ struct SolverSettings {
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
   SweepOrder order = SweepOrder::backward;  // direction of the sweeps
   int max_sweeps = 10000;                   // sweep cap per step
+  int scramble_every = 0;  // a new seeded random order every this many sweeps (0 = never)
   double relaxation = 1.0;                  // ω: R ← ω R_local + (1 − ω) R
   bool shuffle = false;                     // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;           // seed of that order
