@@ -15,5 +15,6 @@ void add_run_commands(CLI::App& app);  // deposit, run, resume
 void add_inspect_command(CLI::App& app);
 void add_measure_command(CLI::App& app);
 void add_ensemble_commands(CLI::App& app);  // ensemble, reproduce
+void add_convert_command(CLI::App& app);    // piles to and from CSV, LAMMPS, HDF5
 
 }  // namespace unjam::cli

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "pile_exchange.hpp"
 #include "run_config.hpp"
 
 int main(int argc, char** argv) {
@@ -15,10 +16,14 @@ int main(int argc, char** argv) {
   unjam::cli::add_inspect_command(app);
   unjam::cli::add_measure_command(app);
   unjam::cli::add_ensemble_commands(app);
+  unjam::cli::add_convert_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const unjam::PileError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return unjam::cli::kExitBadInput;
   } catch (const unjam::ConfigError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return unjam::cli::kExitBadInput;

@@ -10,6 +10,7 @@ add_library(unjam_io
   contact_table_hdf5.cpp
   force_columns.cpp
   hdf5_file.cpp
+  pile_exchange.cpp
   pile_picture.cpp
   problem_dump.cpp
   run_config.cpp

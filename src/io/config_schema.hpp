@@ -63,17 +63,26 @@ inline constexpr NamedValue<std::string_view> protocol_names[] = {{"tilt", "tilt
                                                                   {"custom", "custom"},
                                                                   {"deposit", "deposit"}};
 
+inline constexpr NamedValue<std::string_view> pile_start_names[] = {
+    {"auto", "auto"}, {"new", "new"}, {"continue", "continue"}};
+
 inline constexpr Choices<ConvergenceNorm> norm_choices{"convergence norm", norm_names};
 inline constexpr Choices<CorrelationMethod> correlation_choices{"correlation method",
                                                                 correlation_names};
 inline constexpr Choices<SegmentKind> segment_kind_choices{"segment kind", segment_kind_names};
 inline constexpr Choices<std::string_view> protocol_choices{"protocol", protocol_names};
+inline constexpr Choices<std::string_view> pile_start_choices{"pile start", pile_start_names};
 
 template <class V>
 void visit_pile_fields(RunConfig& c, V& v) {
   v.table("pile", "the grains and the box; deposited from `seed` unless `file` is given");
   v.field("file", c.pile_file, any,
           "start from this saved pile instead of depositing one; \"\" = deposit");
+  v.choice("start", c.pile_start, pile_start_choices,
+           "from `file`: \"new\" starts the protocol at step 0, time 0, theta_g = 0; "
+           "\"continue\" keeps the saved state (theta_g, step, time, velocities, contacts) and "
+           "the protocol position of a run's snapshot; \"auto\" = new for a pile at theta_g = 0 "
+           "without a protocol position, else an error");
   v.field("disks", c.pile.disks, at_least_one, "number of disks N");
   v.field("d_min", c.pile.d_min, positive, "smallest diameter [m]");
   v.field("d_max", c.pile.d_max, positive, "largest diameter [m]; d uniform in [d_min, d_max]");

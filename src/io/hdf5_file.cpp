@@ -224,6 +224,16 @@ std::int64_t Hdf5Location::int_attribute(const std::string& name) const {
   return scalar<std::int64_t>(name);
 }
 
+void Hdf5Location::set_dataset_attribute(const std::string& dataset, const std::string& name,
+                                         const std::string& value) const {
+  // A dataset is an object like a group for attributes: borrow this class's string writer.
+  Hdf5Location object(checked(H5Oopen(id_, dataset.c_str(), H5P_DEFAULT), where_, dataset,
+                              "H5Oopen"),
+                      false, where_ + "/" + dataset);
+  object.set_attribute(name, value);
+  H5Oclose(std::exchange(object.id_, -1));
+}
+
 void Hdf5Location::set_attribute(const std::string& name, const std::string& value) const {
   const Handle type(checked(H5Tcopy(H5T_C_S1), where_, name, "H5Tcopy"), H5Tclose);
   checked(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), where_, name, "H5Tset_size");

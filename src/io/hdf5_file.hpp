@@ -66,6 +66,9 @@ class Hdf5Location {
   double double_attribute(const std::string& name) const;
   std::int64_t int_attribute(const std::string& name) const;
   std::string string_attribute(const std::string& name) const;
+  // A string attribute of the dataset `dataset` of this location (units: "m", "rad/s", ...).
+  void set_dataset_attribute(const std::string& dataset, const std::string& name,
+                             const std::string& value) const;
 
   hid_t id() const { return id_; }
   // "<file>:<object>", for messages.

@@ -31,6 +31,7 @@ struct RunConfig {
   std::string name = "run";   // name of the run (its directory name)
   DepositionSettings pile;    // the deposited pile (unused when pile_file is set)
   std::string pile_file;      // empty: deposit a pile; else start from this saved pile
+  std::string pile_start = "auto";  // from pile_file: new | continue | auto (run_loop.cpp)
   StepSettings step;          // h, θ, friction, solver; detection.alert is derived
   double gravity = 9.81;      // |g| [m/s²]
   double alert_factor = 0.1;  // alert distance = alert_factor × r_min [-]

@@ -14,7 +14,27 @@ namespace {
 constexpr const char* kFormat = "unjam-snapshot";
 constexpr std::int64_t kVersion = 1;
 
-void write_world(const Hdf5Location& file, const World& world, double h) {
+// The unit of every dataset, written as its attribute `unit` ("1" = dimensionless or an index).
+constexpr std::pair<const char*, const char*> kUnits[] = {
+    {"disks/x", "m"},          {"disks/y", "m"},          {"disks/phi", "rad"},
+    {"disks/vx", "m/s"},       {"disks/vy", "m/s"},       {"disks/w", "rad/s"},
+    {"disks/r", "m"},          {"disks/m", "kg/m"},       {"disks/inv_m", "m/kg"},
+    {"disks/inv_i", "1/(kg m)"}, {"contacts/a", "1"},     {"contacts/b", "1"},
+    {"contacts/nx", "1"},      {"contacts/ny", "1"},      {"contacts/ra", "m"},
+    {"contacts/rb", "m"},      {"contacts/ca", "1/(kg m)"}, {"contacts/cb", "1/(kg m)"},
+    {"contacts/gap", "m"},     {"contacts/mu", "1"},      {"contacts/inv_w_nn", "kg/m"},
+    {"contacts/inv_w_tt", "kg/m"}, {"contacts/rn", "N s/m"}, {"contacts/rt", "N s/m"},
+    {"contacts/status", "1"},  {"forces/N", "N/m"},       {"forces/T", "N/m"},
+    {"forces/mobilisation", "1"}};
+
+void write_units(const Hdf5Location& file) {
+  file.set_attribute("units", std::string("h: s, box_length: m, gravity: m/s^2, tilt_deg: deg, "
+                                          "step: 1, time: s"));
+  for (const auto& [dataset, unit] : kUnits) file.set_dataset_attribute(dataset, "unit", unit);
+}
+
+void write_world(const Hdf5Location& file, const World& world, double h,
+                 std::span<const std::uint8_t> run_state) {
   file.set_attribute("format", std::string(kFormat));
   file.set_attribute("version", kVersion);
   file.set_attribute("h", h);
@@ -32,6 +52,8 @@ void write_world(const Hdf5Location& file, const World& world, double h) {
   forces.write("N", std::span<const double>(f.normal));
   forces.write("T", std::span<const double>(f.tangential));
   forces.write("mobilisation", std::span<const double>(f.mobilisation));
+  write_units(file);
+  if (!run_state.empty()) file.create_group("run").write("state", run_state);
 }
 
 Disks read_disks(const Hdf5Location& group) {
@@ -47,12 +69,13 @@ Disks read_disks(const Hdf5Location& group) {
 
 }  // namespace
 
-void write_snapshot(const std::filesystem::path& path, const World& world, double h) {
+void write_snapshot(const std::filesystem::path& path, const World& world, double h,
+                    std::span<const std::uint8_t> run_state) {
   if (!(h > 0)) throw std::invalid_argument("write_snapshot: the time step h must be > 0");
   const Hdf5Session session;
   write_file_atomically_with(path, [&](const std::filesystem::path& temp) {
     Hdf5Location file = Hdf5Location::create_file(temp);
-    write_world(file, world, h);
+    write_world(file, world, h, run_state);
     file.close();
   });
 }
@@ -72,6 +95,8 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   s.world.time = file.double_attribute("time");
   s.world.disks = read_disks(file.open_group("disks"));
   s.world.contacts = read_contact_table(file.open_group("contacts"));
+  if (H5Lexists(file.id(), "run", H5P_DEFAULT) > 0)
+    s.run_state = file.open_group("run").read_uint8s("state");
   return s;
 }
 

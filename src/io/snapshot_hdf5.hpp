@@ -5,10 +5,17 @@
 //   /disks       x, y [m], phi [rad], vx, vy [m/s], w [rad/s], r [m], m [kg/m], inv_m, inv_i
 //   /contacts    every Contact field (contact_table_hdf5.hpp), impulses and status included
 //   /forces      N = rn/h, T = rt/h [N/m], mobilisation = |T|/(μN) [-] (derived, not read back)
+//   /run/state   (snapshots written by a run only) the run's position in its protocol, opaque
+//                bytes of the run layer, for `pile.start = "continue"`
+// Every dataset has a string attribute `unit`; the root's attribute `units` lists the root's.
+// docs/hdf5.md describes every object.
 // The file is written atomically; reading it gives back the World bit for bit.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
+#include <vector>
 
 #include "world.hpp"
 
@@ -17,11 +24,13 @@ namespace unjam {
 struct Snapshot {
   World world;
   double h = 0;  // time step of the run that wrote it [s]
+  std::vector<std::uint8_t> run_state;  // /run/state; empty for a pile or a world saved alone
 };
 
 // Throws IoError on failure (and leaves any older file at `path` untouched), std::invalid_argument
 // unless h > 0.
-void write_snapshot(const std::filesystem::path& path, const World& world, double h);
+void write_snapshot(const std::filesystem::path& path, const World& world, double h,
+                    std::span<const std::uint8_t> run_state = {});
 Snapshot read_snapshot(const std::filesystem::path& path);
 
 }  // namespace unjam

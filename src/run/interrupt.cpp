@@ -24,5 +24,8 @@ bool interrupt_requested() {
 int interrupt_signal() {
   return g_signal;
 }
+void reset_interrupt() {
+  g_signal = 0;
+}
 
 }  // namespace unjam

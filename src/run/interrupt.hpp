@@ -10,5 +10,7 @@ void install_interrupt_handlers();
 bool interrupt_requested();
 // Signal number received (0 if none).
 int interrupt_signal();
+// Forgets a received signal (an embedding, like the Python module, that runs again after one).
+void reset_interrupt();
 
 }  // namespace unjam

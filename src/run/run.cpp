@@ -6,6 +6,7 @@
 
 
 #include "atomic_file.hpp"
+#include "pile_start.hpp"
 #include "run_files.hpp"
 #include "run_loop.hpp"
 
@@ -44,6 +45,7 @@ void create_run(const RunConfig& config, const std::filesystem::path& dir,
   if (!config.pile_file.empty() && std::filesystem::path(config.pile_file).is_absolute() &&
       !std::filesystem::exists(config.pile_file))
     throw ConfigError("", 0, "pile.file", "no such file: " + config.pile_file);
+  check_pile_start(config);
   if (std::filesystem::exists(dir)) {
     if (!options.force)
       throw IoError("run directory " + dir.string() +

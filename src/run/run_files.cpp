@@ -49,8 +49,8 @@ double sample_value(const World& world, const RunConfig& config, const std::stri
 }  // namespace
 
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
-                          double h, bool picture) {
-  write_snapshot(paths.snapshots() / (stem + ".h5"), world, h);
+                          double h, bool picture, std::span<const std::uint8_t> run_state) {
+  write_snapshot(paths.snapshots() / (stem + ".h5"), world, h, run_state);
   write_vtp(paths.snapshots() / (stem + ".vtp"), world, h);
   if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world);
 }

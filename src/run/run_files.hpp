@@ -2,6 +2,8 @@
 // collection, the pile file, the summary and the provenance.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,8 +15,9 @@
 namespace unjam {
 
 // snapshots/STEM.h5 and STEM.vtp, and pictures/STEM.png when `picture`.
+// `run_state` goes into the HDF5 file (/run/state) for pile.start = "continue".
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
-                          double h, bool picture);
+                          double h, bool picture, std::span<const std::uint8_t> run_state = {});
 // snapshots.pvd listing every snapshot written so far.
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries);
 // pile.h5: the final state, the starting point of protocol runs (`pile_file`).

@@ -7,6 +7,7 @@
 
 #include "checkpoint.hpp"
 #include "interrupt.hpp"
+#include "pile_start.hpp"
 #include "progress.hpp"
 #include "run_files.hpp"
 #include "snapshot_hdf5.hpp"
@@ -68,14 +69,16 @@ void RunLoop::start_fresh() {
     // A relative pile file is relative to the run directory (ensembles use this).
     std::filesystem::path pile = config_.pile_file;
     if (pile.is_relative()) pile = paths_.dir / pile;
-    world_ = read_snapshot(pile).world;
-    // Every protocol starts its clock at the pile: equal sample indices align across piles.
-    world_.step = 0;
-    world_.time = 0.0;
-    world_.tilt_deg = 0.0;
-    world_.gravity = config_.gravity;
+    PileStart start = load_pile_start(config_, pile, protocol_.segments().size());
+    world_ = std::move(start.world);
+    if (start.state) {
+      state_ = std::move(*start.state);
+      protocol_.restore(state_.protocol);
+    }
     resolve_alert(config_, world_.disks.min_radius());
-    log_->info("loaded pile {} ({} disks)", config_.pile_file, world_.disks.size());
+    log_->info("loaded pile {} ({} disks) at step {}, theta_g {} deg{}", config_.pile_file,
+               world_.disks.size(), world_.step, world_.tilt_deg,
+               start.state ? ", continuing its protocol" : "");
   }
   std::filesystem::create_directories(paths_.snapshots());
   std::filesystem::create_directories(paths_.pictures());
@@ -149,7 +152,9 @@ void RunLoop::snapshot_if_due() {
 }
 
 void RunLoop::write_snapshot(const std::string& stem) {
-  write_snapshot_files(paths_, stem, world_, config_.step.h, config_.output.pictures);
+  state_.protocol = protocol_.state();
+  write_snapshot_files(paths_, stem, world_, config_.step.h, config_.output.pictures,
+                       snapshot_run_state(state_, config_.pile_file.empty()));
   state_.snapshots.push_back({world_.step, world_.time, world_.tilt_deg, stem});
   write_collection(paths_, state_.snapshots);
 }
