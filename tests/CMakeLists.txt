@@ -8,7 +8,7 @@ function(unjam_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(area core contacts solver measure protocols io run python cli)
+foreach(area core contacts solver measure protocols io run python bindings cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

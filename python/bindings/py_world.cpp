@@ -195,6 +195,9 @@ Arrays (`disks`, `contacts`) are copies, SI units; change disks with `set_disks`
           "impulse / h, mobilisation")
       .def("set_disks", &set_disks,
            "Replaces disk arrays by name (x, y, r, vx, vy, w, phi, m), checked as from_arrays.")
+      .def("start_new_protocol", [](PyWorld& s) {
+        s.world.step = 0, s.world.time = 0.0, s.world.tilt_deg = 0.0;
+      }, "step 0, time 0, tilt 0, the rest kept: what a run does with pile.start = \"new\"")
       .def("hash", [](const PyWorld& s) { return state_hash(s.world); },
            "FNV-1a hash of the exact state (unjam's state_hash)")
       .def("copy", [](const PyWorld& s) {

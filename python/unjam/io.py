@@ -201,3 +201,40 @@ def pile_geometry(run):
     if None in (length, d_min, d_max):
         return None
     return float(length), 0.5 * (float(d_min) + float(d_max))
+
+
+@dataclass
+class SnapshotFile:
+    """An HDF5 snapshot or pile file read with h5py (layout: docs/hdf5.md)."""
+
+    path: str
+    attrs: dict  # root attributes: format, version, h [s], box_length [m], gravity, tilt_deg, ...
+    disks: dict  # name -> float64 array: x, y, phi, vx, vy, w, r, m, inv_m, inv_i
+    contacts: dict  # name -> array: a, b, nx, ny, ra, rb, ca, cb, gap, mu, inv_w_nn, ...
+    forces: dict  # N, T [N/m], mobilisation
+    units: dict  # "disks/x" -> "m", ... (each dataset's `unit` attribute)
+    run_state: bytes = b""  # /run/state of a run's snapshot (opaque), else empty
+
+
+def load_snapshot(path):
+    """Reads a snapshot or pile file (h5py; no compiled module needed) into a SnapshotFile.
+
+    For a World to step, use unjam.load(path) instead."""
+    import h5py
+
+    def text(v):
+        return v.decode() if isinstance(v, bytes) else v
+
+    with h5py.File(path, "r") as f:
+        if text(f.attrs.get("format", "")) != "unjam-snapshot":
+            raise ValueError(f"{path}: not an unjam snapshot (no format = unjam-snapshot)")
+        attrs = {k: text(v) if isinstance(v, (bytes, str)) else v.item() for k, v in f.attrs.items()}
+        groups, units = {}, {}
+        for g in ("disks", "contacts", "forces"):
+            groups[g] = {name: np.asarray(ds[()]) for name, ds in f[g].items()}
+            for name, ds in f[g].items():
+                if "unit" in ds.attrs:
+                    units[f"{g}/{name}"] = text(ds.attrs["unit"])
+        run_state = bytes(np.asarray(f["run/state"][()])) if "run" in f else b""
+    return SnapshotFile(str(path), attrs, groups["disks"], groups["contacts"], groups["forces"],
+                        units, run_state)
