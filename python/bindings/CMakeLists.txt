@@ -8,7 +8,7 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(unjam_python MODULE module.cpp py_world.cpp py_config.cpp)
+pybind11_add_module(unjam_python MODULE NO_EXTRAS module.cpp py_world.cpp py_config.cpp)
 set_target_properties(unjam_python PROPERTIES OUTPUT_NAME _unjam
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(unjam_python PRIVATE unjam_run fmt::fmt)

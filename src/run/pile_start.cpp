@@ -39,8 +39,13 @@ RunState restored_state(const RunConfig& config, const std::vector<std::uint8_t>
 }  // namespace
 
 std::vector<std::uint8_t> snapshot_run_state(const RunState& state, bool deposited) {
+  // Only what is a function of the simulation: the output lengths (timing.csv holds wall-clock
+  // times) and the snapshot list differ between an interrupted and an uninterrupted run.
+  RunState kept = state;
+  kept.series_bytes = kept.timing_bytes = 0;
+  kept.snapshots.clear();
   std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(deposited ? 1 : 0)};
-  const std::vector<std::uint8_t> encoded = encode_run_state(state);
+  const std::vector<std::uint8_t> encoded = encode_run_state(kept);
   bytes.insert(bytes.end(), encoded.begin(), encoded.end());
   return bytes;
 }

@@ -102,9 +102,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 9 + contact 3 + time 2 + solver 8 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 10 + contact 3 + time 2 + solver 8 + protocol 8 + detector 7 + measure 6
   // + output 6 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 51);
+  EXPECT_EQ(keys, 52);
 }
 
 // The alert distance is derived: 0.1 × r_min = 0.1 × 1 mm. One rounded product: 1 ulp.
