@@ -2,9 +2,8 @@
 
     PYTHONPATH=python /usr/bin/python3 bench/python_step.py [--build build] [--steps 500]
 
-The pile: 4000 disks, d in [2, 3] mm, in 80 staggered rows at rest on the floor of a box of
-~50 d (made by World.from_arrays: no deposition needed, the overhead does not depend on the
-pile). Times, on the same pile and settings (the paper's, held at theta_g = 0):
+The pile: 4000 disks of d = 2.5 mm in 40 hexagonal rows of 100, at rest on the floor (made by
+World.from_arrays: no deposition needed; the overhead does not depend on the pile). Times, on the same pile and settings (the paper's, held at theta_g = 0):
   cpp     the time inside MoreauJean::step (the `seconds` statistics of world.step(n));
   step_n  world.step(n): one call, n steps in C++;
   loop    n calls of world.step(1, config) from a Python loop, tilt set before each;
@@ -25,17 +24,16 @@ import numpy as np
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
 
-def lattice_pile(n=4000, rows=80, seed=0):
-    rng = np.random.default_rng(seed)
+def lattice_pile(n=4000, rows=40, r=0.00125):
+    """n equal disks in `rows` hexagonal rows, each resting on two below: a pile at rest."""
     cols = n // rows
-    r = rng.uniform(0.001, 0.0015, n)
-    pitch = 2 * 0.0015 * 1.0001
-    L = cols * pitch + pitch / 2 + 1e-4
+    pitch = 2 * r * (1 + 1e-9)
+    L = cols * pitch + pitch / 2 + 1e-6
     k = np.arange(n)
     row, col = k // cols, k % cols
-    x = 0.0015 + col * pitch + (row % 2) * pitch / 2
-    y = 0.0015 + row * pitch * np.sqrt(3) / 2 * 1.0001
-    return x, y, r, L
+    x = r + col * pitch + (row % 2) * pitch / 2
+    y = r + row * pitch * np.sqrt(3) / 2
+    return x, y, np.full(n, r), L
 
 
 def main():
