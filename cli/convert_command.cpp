@@ -38,7 +38,8 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("OUT", a->out, "pile file to write: .h5, .csv or .data/.lmp");
   cmd->add_option("--box-length", a->box_length, "CSV input: box length L [m] (else its comment)");
   cmd->add_option("--density", a->density, "CSV input without an m column: rho [kg/m^3]");
-  cmd->add_option("--h", a->h, "time step [s] for forces and .h5 output (default: the snapshot's, else 2e-4)");
+  cmd->add_option("--h", a->h,
+                  "time step [s] for forces and .h5 output (default: the snapshot's, else 2e-4)");
   cmd->add_option("--contacts", a->contacts, "also write the contact network as CSV");
   cmd->callback([a] {
     const std::optional<double> length =
@@ -52,15 +53,25 @@ void add_convert_command(CLI::App& app) {
         h = s.h;
         break;
       }
-      case Format::csv: world = read_pile_csv(a->in, length, a->density); break;
-      case Format::lammps: world = read_lammps_data(a->in); break;
+      case Format::csv:
+        world = read_pile_csv(a->in, length, a->density);
+        break;
+      case Format::lammps:
+        world = read_lammps_data(a->in);
+        break;
     }
     if (a->h > 0) h = a->h;
     if (a->out.empty() && a->contacts.empty()) throw CLI::CallForHelp();
     if (!a->out.empty()) switch (format_of(a->out)) {
-        case Format::hdf5: write_snapshot(a->out, world, h); break;
-        case Format::csv: write_pile_csv(a->out, world); break;
-        case Format::lammps: write_lammps_data(a->out, world); break;
+        case Format::hdf5:
+          write_snapshot(a->out, world, h);
+          break;
+        case Format::csv:
+          write_pile_csv(a->out, world);
+          break;
+        case Format::lammps:
+          write_lammps_data(a->out, world);
+          break;
       }
     if (!a->contacts.empty()) write_contacts_csv(a->contacts, world, h);
     fmt::print("{} disks, {} contacts, box {} m\n", world.disks.size(), world.contacts.size(),

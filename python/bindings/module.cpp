@@ -35,15 +35,16 @@ std::unique_ptr<PyWorld> load(const std::filesystem::path& path, std::optional<d
                               double density) {
   const std::string ext = path.extension().string();
   if (ext == ".csv") return wrap(read_pile_csv(path, box_length, density), 2e-4);
-  if (ext == ".data" || ext == ".lmp" || ext == ".lammps") return wrap(read_lammps_data(path), 2e-4);
+  if (ext == ".data" || ext == ".lmp" || ext == ".lammps")
+    return wrap(read_lammps_data(path), 2e-4);
   Snapshot s = read_snapshot(path);
   return wrap(std::move(s.world), s.h);
 }
 
 py::dict measure(const PyWorld& w, const py::object& config, const PyWorld* reference) {
   const MeasureSettings settings = config_of(config).measure;
-  const SampleReference ref = reference ? sample_reference(reference->world, settings)
-                                        : SampleReference{};
+  const SampleReference ref =
+      reference ? sample_reference(reference->world, settings) : SampleReference{};
   const std::vector<std::string> names = sample_column_names();
   const std::vector<double> values = measure_sample(w.world, w.h, settings, ref);
   py::dict d;
@@ -53,15 +54,16 @@ py::dict measure(const PyWorld& w, const py::object& config, const PyWorld* refe
 
 // A whole run in `out_dir`, as `unjam run`: SIGINT/SIGTERM checkpoint and stop it (status
 // "interrupted", resumable with `unjam resume` or resume=True), Python's handlers restored after.
-py::dict run(const py::object& config, const std::filesystem::path& out_dir, bool force,
-             bool quiet, bool resume) {
+py::dict run(const py::object& config, const std::filesystem::path& out_dir, bool force, bool quiet,
+             bool resume) {
   RunOutcome outcome;
   if (!resume) {
     RunConfig c = config_of(config);
     if (!c.pile_file.empty()) c.pile_file = std::filesystem::absolute(c.pile_file).string();
     create_run(c, out_dir, RunOptions{force, quiet});
   }
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   sigaction(SIGINT, nullptr, &old_int);
   sigaction(SIGTERM, nullptr, &old_term);
   {
@@ -115,5 +117,6 @@ PYBIND11_MODULE(_unjam, m) {
         "A whole run in out_dir, as `unjam run CONFIG -o OUT_DIR`; resume=True continues an "
         "interrupted one (config unused). Returns status, steps, hash, theta_a, theta_r, "
         "unconverged_steps.");
-  m.def("state_hash", [](const PyWorld& w) { return state_hash(w.world); }, py::arg("world"));
+  m.def(
+      "state_hash", [](const PyWorld& w) { return state_hash(w.world); }, py::arg("world"));
 }

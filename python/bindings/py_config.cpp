@@ -44,42 +44,54 @@ void bind_config(py::module_& m) {
                         "A run configuration (the TOML file of `unjam run`), checked on creation.")
       .def(py::init([] { return default_config(); }), "The defaults: the paper preset.")
       .def_static("preset", &preset, py::arg("name"), "A named preset: \"paper\" or \"quick\".")
-      .def_static("load", [](const std::filesystem::path& p) { return load_config(p); },
-                  py::arg("path"), "Reads and checks a TOML configuration file.")
-      .def_static("parse", [](const std::string& text, const std::string& name) {
-            return parse_config(text, name);
-          }, py::arg("text"), py::arg("name") = "<string>", "Parses TOML text.")
-      .def_property_readonly("toml", [](const RunConfig& c) { return resolved_config_toml(c); },
-                             "Every value written out, as `unjam run` writes config.toml.")
-      .def("validate", [](const RunConfig& c) { validate(c); }, "Checks the rules of a file.")
+      .def_static(
+          "load", [](const std::filesystem::path& p) { return load_config(p); }, py::arg("path"),
+          "Reads and checks a TOML configuration file.")
+      .def_static(
+          "parse",
+          [](const std::string& text, const std::string& name) { return parse_config(text, name); },
+          py::arg("text"), py::arg("name") = "<string>", "Parses TOML text.")
+      .def_property_readonly(
+          "toml", [](const RunConfig& c) { return resolved_config_toml(c); },
+          "Every value written out, as `unjam run` writes config.toml.")
+      .def(
+          "validate", [](const RunConfig& c) { validate(c); }, "Checks the rules of a file.")
       .def("copy", [](const RunConfig& c) { return RunConfig(c); })
       .def_readwrite("name", &RunConfig::name, "name of the run")
       .def_readwrite("pile_file", &RunConfig::pile_file, "pile.file: start from this pile")
       .def_readwrite("pile_start", &RunConfig::pile_start, "pile.start: new | continue | auto")
       .def_readwrite("gravity", &RunConfig::gravity, "|g| [m/s^2] (runs; a World has its own)")
-      .def_property("h", [](const RunConfig& c) { return c.step.h; },
-                    [](RunConfig& c, double v) { c.step.h = v; }, "time step h [s]")
-      .def_property("theta", [](const RunConfig& c) { return c.step.theta; },
-                    [](RunConfig& c, double v) { c.step.theta = v; }, "theta of the theta-method")
-      .def_property("mu_grain", [](const RunConfig& c) { return c.step.detection.mu_grain; },
-                    [](RunConfig& c, double v) { c.step.detection.mu_grain = v; },
-                    "Coulomb coefficient grain-grain")
-      .def_property("mu_wall", [](const RunConfig& c) { return c.step.detection.mu_wall; },
-                    [](RunConfig& c, double v) { c.step.detection.mu_wall = v; },
-                    "Coulomb coefficient grain-wall")
-      .def_property("tol", [](const RunConfig& c) { return c.step.solver.tol; },
-                    [](RunConfig& c, double v) { c.step.solver.tol = v; }, "solver tolerance")
-      .def_property("max_sweeps", [](const RunConfig& c) { return c.step.solver.max_sweeps; },
-                    [](RunConfig& c, int v) { c.step.solver.max_sweeps = v; }, "sweep cap")
+      .def_property(
+          "h", [](const RunConfig& c) { return c.step.h; },
+          [](RunConfig& c, double v) { c.step.h = v; }, "time step h [s]")
+      .def_property(
+          "theta", [](const RunConfig& c) { return c.step.theta; },
+          [](RunConfig& c, double v) { c.step.theta = v; }, "theta of the theta-method")
+      .def_property(
+          "mu_grain", [](const RunConfig& c) { return c.step.detection.mu_grain; },
+          [](RunConfig& c, double v) { c.step.detection.mu_grain = v; },
+          "Coulomb coefficient grain-grain")
+      .def_property(
+          "mu_wall", [](const RunConfig& c) { return c.step.detection.mu_wall; },
+          [](RunConfig& c, double v) { c.step.detection.mu_wall = v; },
+          "Coulomb coefficient grain-wall")
+      .def_property(
+          "tol", [](const RunConfig& c) { return c.step.solver.tol; },
+          [](RunConfig& c, double v) { c.step.solver.tol = v; }, "solver tolerance")
+      .def_property(
+          "max_sweeps", [](const RunConfig& c) { return c.step.solver.max_sweeps; },
+          [](RunConfig& c, int v) { c.step.solver.max_sweeps = v; }, "sweep cap")
       .def_readwrite("alert_factor", &RunConfig::alert_factor, "alert = factor x r_min [-]")
-      .def_property("protocol", [](const RunConfig& c) { return c.protocol.preset; },
-                    [](RunConfig& c, const std::string& v) { c.protocol.preset = v; },
-                    "protocol preset: tilt | cycle | relax | custom | deposit")
-      .def_property("rate", [](const RunConfig& c) { return c.protocol.rate_deg_per_step; },
-                    [](RunConfig& c, double v) { c.protocol.rate_deg_per_step = v; },
-                    "tilt rate [deg/step]")
-      .def_property("sample_every", [](const RunConfig& c) { return c.output.sample_every; },
-                    [](RunConfig& c, int v) { c.output.sample_every = v; }, "[steps]")
+      .def_property(
+          "protocol", [](const RunConfig& c) { return c.protocol.preset; },
+          [](RunConfig& c, const std::string& v) { c.protocol.preset = v; },
+          "protocol preset: tilt | cycle | relax | custom | deposit")
+      .def_property(
+          "rate", [](const RunConfig& c) { return c.protocol.rate_deg_per_step; },
+          [](RunConfig& c, double v) { c.protocol.rate_deg_per_step = v; }, "tilt rate [deg/step]")
+      .def_property(
+          "sample_every", [](const RunConfig& c) { return c.output.sample_every; },
+          [](RunConfig& c, int v) { c.output.sample_every = v; }, "[steps]")
       .def("__repr__", [](const RunConfig& c) { return "<unjam.Config " + c.name + ">"; });
 }
 

@@ -142,9 +142,17 @@ std::unique_ptr<PyWorld> from_arrays(const py::object& x, const py::object& y, c
                                      const py::object& vy, const py::object& w,
                                      const py::object& phi, const py::object& m, double gravity,
                                      double tilt_deg) {
-  PileArrays p{vector_of(x, "x"), vector_of(y, "y"), vector_of(r, "r"), vector_of(vx, "vx"),
-               vector_of(vy, "vy"), vector_of(w, "w"), vector_of(phi, "phi"), vector_of(m, "m"),
-               box_length, density, gravity};
+  PileArrays p{vector_of(x, "x"),
+               vector_of(y, "y"),
+               vector_of(r, "r"),
+               vector_of(vx, "vx"),
+               vector_of(vy, "vy"),
+               vector_of(w, "w"),
+               vector_of(phi, "phi"),
+               vector_of(m, "m"),
+               box_length,
+               density,
+               gravity};
   auto out = std::make_unique<PyWorld>();
   out->world = world_from_arrays(p);
   out->world.tilt_deg = tilt_deg;
@@ -159,9 +167,8 @@ void bind_world(py::module_& m) {
 Arrays (`disks`, `contacts`) are copies, SI units; change disks with `set_disks`.)")
       .def_static("from_arrays", &from_arrays, py::arg("x"), py::arg("y"), py::arg("r"),
                   py::arg("box_length"), py::arg("density") = 2600.0, py::kw_only(),
-                  py::arg("vx") = py::none(), py::arg("vy") = py::none(),
-                  py::arg("w") = py::none(), py::arg("phi") = py::none(),
-                  py::arg("m") = py::none(), py::arg("gravity") = 9.81,
+                  py::arg("vx") = py::none(), py::arg("vy") = py::none(), py::arg("w") = py::none(),
+                  py::arg("phi") = py::none(), py::arg("m") = py::none(), py::arg("gravity") = 9.81,
                   py::arg("tilt_deg") = 0.0,
                   "A world from arrays: centres x, y [m] (floor y = 0, walls x = 0 and L), radii "
                   "r [m], box length L [m], density [kg/m^3] (m = rho pi r^2 unless m [kg/m] is "
@@ -173,21 +180,25 @@ Arrays (`disks`, `contacts`) are copies, SI units; change disks with `set_disks`
            "statistics as numpy arrays: step, sweeps, converged, contacts, warm_started, "
            "max_overlap [m], open, stick, slide, seconds [s]. Ctrl-C stops between two steps "
            "(KeyboardInterrupt; step_count tells how far it got).")
-      .def_property("tilt_deg", [](const PyWorld& s) { return s.world.tilt_deg; },
-                    [](PyWorld& s, double v) { s.world.tilt_deg = v; },
-                    "theta_g [deg]: g = |g| (sin theta_g, -cos theta_g)")
-      .def_property("gravity", [](const PyWorld& s) { return s.world.gravity; },
-                    [](PyWorld& s, double v) { s.world.gravity = v; }, "|g| [m/s^2]")
-      .def_property_readonly("time", [](const PyWorld& s) { return s.world.time; }, "[s]")
+      .def_property(
+          "tilt_deg", [](const PyWorld& s) { return s.world.tilt_deg; },
+          [](PyWorld& s, double v) { s.world.tilt_deg = v; },
+          "theta_g [deg]: g = |g| (sin theta_g, -cos theta_g)")
+      .def_property(
+          "gravity", [](const PyWorld& s) { return s.world.gravity; },
+          [](PyWorld& s, double v) { s.world.gravity = v; }, "|g| [m/s^2]")
+      .def_property_readonly(
+          "time", [](const PyWorld& s) { return s.world.time; }, "[s]")
       .def_property_readonly("step_count", [](const PyWorld& s) { return s.world.step; })
-      .def_property_readonly("box_length", [](const PyWorld& s) { return s.world.box.length; },
-                             "L [m]")
+      .def_property_readonly(
+          "box_length", [](const PyWorld& s) { return s.world.box.length; }, "L [m]")
       .def_readwrite("h", &PyWorld::h, "time step [s] of the last step (forces = impulse / h)")
       .def_property_readonly("n_disks", [](const PyWorld& s) { return s.world.disks.size(); })
       .def("__len__", [](const PyWorld& s) { return s.world.disks.size(); })
-      .def_property_readonly("disks", [](const PyWorld& s) { return disks_of(s.world); },
-                             "dict of copies: x, y [m], phi [rad], vx, vy [m/s], w [rad/s], "
-                             "r [m], m [kg/m], inv_m, inv_i")
+      .def_property_readonly(
+          "disks", [](const PyWorld& s) { return disks_of(s.world); },
+          "dict of copies: x, y [m], phi [rad], vx, vy [m/s], w [rad/s], "
+          "r [m], m [kg/m], inv_m, inv_i")
       .def_property_readonly(
           "contacts", [](const PyWorld& s) { return contacts_of(s.world, s.h); },
           "dict of copies: a, b (disks 0..N-1, walls N+0 bottom, N+1 left, N+2 right), nx, ny, "
@@ -195,28 +206,39 @@ Arrays (`disks`, `contacts`) are copies, SI units; change disks with `set_disks`
           "impulse / h, mobilisation")
       .def("set_disks", &set_disks,
            "Replaces disk arrays by name (x, y, r, vx, vy, w, phi, m), checked as from_arrays.")
-      .def("start_new_protocol", [](PyWorld& s) {
-        s.world.step = 0, s.world.time = 0.0, s.world.tilt_deg = 0.0;
-      }, "step 0, time 0, tilt 0, the rest kept: what a run does with pile.start = \"new\"")
-      .def("hash", [](const PyWorld& s) { return state_hash(s.world); },
-           "FNV-1a hash of the exact state (unjam's state_hash)")
-      .def("copy", [](const PyWorld& s) {
-        auto c = std::make_unique<PyWorld>();
-        c->world = s.world, c->h = s.h;
-        return c;
-      })
-      .def("save", [](const PyWorld& s, const std::filesystem::path& p, py::object h) {
-        write_snapshot(p, s.world, h.is_none() ? s.h : h.cast<double>());
-      }, py::arg("path"), py::arg("h") = py::none(), "Writes an HDF5 snapshot (docs/hdf5.md).")
-      .def("export_csv", [](const PyWorld& s, const std::filesystem::path& p) {
-        write_pile_csv(p, s.world);
-      }, py::arg("path"), "CSV pile: x, y, r, vx, vy, w, phi, m (SI), # box_length = L.")
-      .def("export_lammps", [](const PyWorld& s, const std::filesystem::path& p) {
-        write_lammps_data(p, s.world);
-      }, py::arg("path"), "LAMMPS data file, units si, atom_style sphere, 2D.")
-      .def("export_contacts", [](const PyWorld& s, const std::filesystem::path& p) {
-        write_contacts_csv(p, s.world, s.h);
-      }, py::arg("path"), "The contact network as CSV (docs/exchange.md).")
+      .def(
+          "start_new_protocol",
+          [](PyWorld& s) { s.world.step = 0, s.world.time = 0.0, s.world.tilt_deg = 0.0; },
+          "step 0, time 0, tilt 0, the rest kept: what a run does with pile.start = \"new\"")
+      .def(
+          "hash", [](const PyWorld& s) { return state_hash(s.world); },
+          "FNV-1a hash of the exact state (unjam's state_hash)")
+      .def("copy",
+           [](const PyWorld& s) {
+             auto c = std::make_unique<PyWorld>();
+             c->world = s.world, c->h = s.h;
+             return c;
+           })
+      .def(
+          "save",
+          [](const PyWorld& s, const std::filesystem::path& p, py::object h) {
+            write_snapshot(p, s.world, h.is_none() ? s.h : h.cast<double>());
+          },
+          py::arg("path"), py::arg("h") = py::none(), "Writes an HDF5 snapshot (docs/hdf5.md).")
+      .def(
+          "export_csv",
+          [](const PyWorld& s, const std::filesystem::path& p) { write_pile_csv(p, s.world); },
+          py::arg("path"), "CSV pile: x, y, r, vx, vy, w, phi, m (SI), # box_length = L.")
+      .def(
+          "export_lammps",
+          [](const PyWorld& s, const std::filesystem::path& p) { write_lammps_data(p, s.world); },
+          py::arg("path"), "LAMMPS data file, units si, atom_style sphere, 2D.")
+      .def(
+          "export_contacts",
+          [](const PyWorld& s, const std::filesystem::path& p) {
+            write_contacts_csv(p, s.world, s.h);
+          },
+          py::arg("path"), "The contact network as CSV (docs/exchange.md).")
       .def("__repr__", [](const PyWorld& s) {
         return "<unjam.World " + std::to_string(s.world.disks.size()) + " disks, step " +
                std::to_string(s.world.step) + ", tilt " + std::to_string(s.world.tilt_deg) +

@@ -12,8 +12,8 @@ namespace unjam::python {
 
 struct PyWorld {
   World world;
-  double h = 2e-4;      // time step [s] of the last step (or of the file it was read from)
-  MoreauJean stepper;   // scratch memory only: a fresh one gives the same bits
+  double h = 2e-4;     // time step [s] of the last step (or of the file it was read from)
+  MoreauJean stepper;  // scratch memory only: a fresh one gives the same bits
 };
 
 void bind_world(pybind11::module_& m);

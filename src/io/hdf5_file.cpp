@@ -227,9 +227,9 @@ std::int64_t Hdf5Location::int_attribute(const std::string& name) const {
 void Hdf5Location::set_dataset_attribute(const std::string& dataset, const std::string& name,
                                          const std::string& value) const {
   // A dataset is an object like a group for attributes: borrow this class's string writer.
-  Hdf5Location object(checked(H5Oopen(id_, dataset.c_str(), H5P_DEFAULT), where_, dataset,
-                              "H5Oopen"),
-                      false, where_ + "/" + dataset);
+  Hdf5Location object(
+      checked(H5Oopen(id_, dataset.c_str(), H5P_DEFAULT), where_, dataset, "H5Oopen"), false,
+      where_ + "/" + dataset);
   object.set_attribute(name, value);
   H5Oclose(std::exchange(object.id_, -1));
 }

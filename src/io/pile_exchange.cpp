@@ -19,7 +19,9 @@ namespace {
 // to round-off, and the solver pushes such a disk back within a step.
 constexpr double kWallTolerance = 1e-6;
 
-std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+std::string prefix(const std::string& where) {
+  return where.empty() ? "" : where + ": ";
+}
 
 [[noreturn]] void fail(const std::string& where, const std::string& reason) {
   throw PileError(prefix(where) + reason);
@@ -33,7 +35,8 @@ void check_length(const std::string& where, const char* name, std::size_t n, std
 
 void check_finite(const std::string& where, const char* name, const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) fail(where, fmt::format("disk {}: {} = {} is not finite", i, name, v[i]));
+    if (!std::isfinite(v[i]))
+      fail(where, fmt::format("disk {}: {} = {} is not finite", i, name, v[i]));
 }
 
 void check_disk(const std::string& where, const PileArrays& p, std::size_t i, double mass) {
@@ -145,7 +148,8 @@ World read_pile_csv(const std::filesystem::path& path, std::optional<double> box
   std::optional<double> file_length;
   std::size_t k = 0;
   for (; k < lines.size() && (lines[k].empty() || lines[k][0] == '#'); ++k) {
-    const std::vector<std::string> words = split(lines[k].substr(std::min<std::size_t>(1, lines[k].size())), ' ');
+    const std::vector<std::string> words =
+        split(lines[k].substr(std::min<std::size_t>(1, lines[k].size())), ' ');
     if (words.size() == 3 && words[0] == "box_length" && words[1] == "=")
       file_length = parse_number(words[2], fmt::format("{}:{}", file, k + 1));
   }
@@ -185,9 +189,10 @@ World read_pile_csv(const std::filesystem::path& path, std::optional<double> box
 
 void write_pile_csv(const std::filesystem::path& path, const World& world) {
   const Disks& d = world.disks;
-  std::string out = "# unjam pile, SI units: x, y, r [m], vx, vy [m/s], w [rad/s], phi [rad], "
-                    "m [kg/m]\n# box_length = " + number(world.box.length) +
-                    "\nx,y,r,vx,vy,w,phi,m\n";
+  std::string out =
+      "# unjam pile, SI units: x, y, r [m], vx, vy [m/s], w [rad/s], phi [rad], "
+      "m [kg/m]\n# box_length = " +
+      number(world.box.length) + "\nx,y,r,vx,vy,w,phi,m\n";
   for (std::size_t i = 0; i < d.size(); ++i) {
     const double v[] = {d.x[i], d.y[i], d.r[i], d.vx[i], d.vy[i], d.w[i], d.phi[i], d.m[i]};
     for (std::size_t c = 0; c < std::size(v); ++c) {
@@ -206,8 +211,8 @@ struct LammpsBox {
 };
 
 // The section starting after line `k` (its title), up to the next title: the non-empty lines.
-std::vector<std::vector<std::string>> section(const std::vector<std::string>& lines,
-                                              std::size_t& k, std::size_t count) {
+std::vector<std::vector<std::string>> section(const std::vector<std::string>& lines, std::size_t& k,
+                                              std::size_t count) {
   std::vector<std::vector<std::string>> rows;
   for (++k; k < lines.size() && rows.size() < count; ++k) {
     const std::string body = lines[k].substr(0, lines[k].find('#'));
@@ -243,8 +248,10 @@ World read_lammps_data(const std::filesystem::path& path) {
     const std::string where = fmt::format("{}:{}", file, k + 1);
     const std::vector<std::string> w = split(lines[k].substr(0, lines[k].find('#')), ' ');
     if (w.empty()) continue;
-    if (w.size() == 2 && w[1] == "atoms") atoms = static_cast<std::size_t>(parse_number(w[0], where));
-    if (w.size() == 4 && w[2] == "xlo") box.xlo = parse_number(w[0], where), box.xhi = parse_number(w[1], where);
+    if (w.size() == 2 && w[1] == "atoms")
+      atoms = static_cast<std::size_t>(parse_number(w[0], where));
+    if (w.size() == 4 && w[2] == "xlo")
+      box.xlo = parse_number(w[0], where), box.xhi = parse_number(w[1], where);
     if (w.size() == 4 && w[2] == "ylo") box.ylo = parse_number(w[0], where);
     const bool is_atoms = w[0] == "Atoms", is_velocities = w[0] == "Velocities";
     if (!is_atoms && !is_velocities) continue;
@@ -300,8 +307,8 @@ void write_lammps_data(const std::filesystem::path& path, const World& world) {
   }
   out += "\nVelocities\n\n";
   for (std::size_t i = 0; i < d.size(); ++i)
-    out += fmt::format("{} {} {} 0 0 0 {}\n", i + 1, number(d.vx[i]), number(d.vy[i]),
-                       number(d.w[i]));
+    out +=
+        fmt::format("{} {} {} 0 0 0 {}\n", i + 1, number(d.vx[i]), number(d.vy[i]), number(d.w[i]));
   write_file_atomically(path, out);
 }
 
@@ -311,8 +318,8 @@ void write_contacts_csv(const std::filesystem::path& path, const World& world, d
   for (std::size_t k = 0; k < world.contacts.size(); ++k) {
     const Contact& c = world.contacts[k];
     out += fmt::format("{},{}", c.a, c.b);
-    for (double v : {c.nx, c.ny, c.gap, c.mu, c.rn, c.rt, f.normal[k], f.tangential[k],
-                     f.mobilisation[k]}) {
+    for (double v :
+         {c.nx, c.ny, c.gap, c.mu, c.rn, c.rt, f.normal[k], f.tangential[k], f.mobilisation[k]}) {
       out += ',';
       append_round_trip(out, v);
     }

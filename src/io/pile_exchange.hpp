@@ -25,13 +25,13 @@ class PileError : public std::runtime_error {
 // x, y, r are required; an empty optional array means its default (at rest, phi = 0, and
 // m = ρπr² from the density).
 struct PileArrays {
-  std::vector<double> x, y, r;     // centre [m], radius [m]
-  std::vector<double> vx, vy, w;   // velocities [m/s], [rad/s]; empty = 0
-  std::vector<double> phi;         // rotation [rad]; empty = 0
-  std::vector<double> m;           // mass per unit thickness [kg/m]; empty = ρπr²
-  double box_length = 0;           // L [m]
-  double density = 2600.0;         // ρ [kg/m³], used when m is empty
-  double gravity = 9.81;           // |g| [m/s²]
+  std::vector<double> x, y, r;    // centre [m], radius [m]
+  std::vector<double> vx, vy, w;  // velocities [m/s], [rad/s]; empty = 0
+  std::vector<double> phi;        // rotation [rad]; empty = 0
+  std::vector<double> m;          // mass per unit thickness [kg/m]; empty = ρπr²
+  double box_length = 0;          // L [m]
+  double density = 2600.0;        // ρ [kg/m³], used when m is empty
+  double gravity = 9.81;          // |g| [m/s²]
 };
 
 // Checks and builds: equal lengths, finite values, r > 0, m > 0, L > 0, every disk inside the

@@ -15,17 +15,34 @@ constexpr const char* kFormat = "unjam-snapshot";
 constexpr std::int64_t kVersion = 1;
 
 // The unit of every dataset, written as its attribute `unit` ("1" = dimensionless or an index).
-constexpr std::pair<const char*, const char*> kUnits[] = {
-    {"disks/x", "m"},          {"disks/y", "m"},          {"disks/phi", "rad"},
-    {"disks/vx", "m/s"},       {"disks/vy", "m/s"},       {"disks/w", "rad/s"},
-    {"disks/r", "m"},          {"disks/m", "kg/m"},       {"disks/inv_m", "m/kg"},
-    {"disks/inv_i", "1/(kg m)"}, {"contacts/a", "1"},     {"contacts/b", "1"},
-    {"contacts/nx", "1"},      {"contacts/ny", "1"},      {"contacts/ra", "m"},
-    {"contacts/rb", "m"},      {"contacts/ca", "1/(kg m)"}, {"contacts/cb", "1/(kg m)"},
-    {"contacts/gap", "m"},     {"contacts/mu", "1"},      {"contacts/inv_w_nn", "kg/m"},
-    {"contacts/inv_w_tt", "kg/m"}, {"contacts/rn", "N s/m"}, {"contacts/rt", "N s/m"},
-    {"contacts/status", "1"},  {"forces/N", "N/m"},       {"forces/T", "N/m"},
-    {"forces/mobilisation", "1"}};
+constexpr std::pair<const char*, const char*> kUnits[] = {{"disks/x", "m"},
+                                                          {"disks/y", "m"},
+                                                          {"disks/phi", "rad"},
+                                                          {"disks/vx", "m/s"},
+                                                          {"disks/vy", "m/s"},
+                                                          {"disks/w", "rad/s"},
+                                                          {"disks/r", "m"},
+                                                          {"disks/m", "kg/m"},
+                                                          {"disks/inv_m", "m/kg"},
+                                                          {"disks/inv_i", "1/(kg m)"},
+                                                          {"contacts/a", "1"},
+                                                          {"contacts/b", "1"},
+                                                          {"contacts/nx", "1"},
+                                                          {"contacts/ny", "1"},
+                                                          {"contacts/ra", "m"},
+                                                          {"contacts/rb", "m"},
+                                                          {"contacts/ca", "1/(kg m)"},
+                                                          {"contacts/cb", "1/(kg m)"},
+                                                          {"contacts/gap", "m"},
+                                                          {"contacts/mu", "1"},
+                                                          {"contacts/inv_w_nn", "kg/m"},
+                                                          {"contacts/inv_w_tt", "kg/m"},
+                                                          {"contacts/rn", "N s/m"},
+                                                          {"contacts/rt", "N s/m"},
+                                                          {"contacts/status", "1"},
+                                                          {"forces/N", "N/m"},
+                                                          {"forces/T", "N/m"},
+                                                          {"forces/mobilisation", "1"}};
 
 void write_units(const Hdf5Location& file) {
   file.set_attribute("units", std::string("h: s, box_length: m, gravity: m/s^2, tilt_deg: deg, "

@@ -39,5 +39,29 @@ class CtrlC(unittest.TestCase):
         self.assertLess(steps, 10**6)
 
 
+class Gil(unittest.TestCase):
+    def test_step_releases_the_gil(self):
+        import threading
+        import unjam
+        w = unjam.load(str(pile()))
+        ticks = []
+        done = threading.Event()
+
+        def count():
+            while not done.is_set():
+                ticks.append(1)
+                time.sleep(0.001)
+
+        t = threading.Thread(target=count)
+        t.start()
+        time.sleep(0.01)
+        before = len(ticks)
+        w.step(2000)  # some hundred milliseconds in C++
+        during = len(ticks) - before
+        done.set()
+        t.join()
+        self.assertGreater(during, 10)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -23,8 +23,8 @@ const BadInput bad_inputs[] = {
      "error: bad.toml:1: colour: unknown key; expected one of: preset, name, gravity, pile, "
      "contact, time, solver, protocol, detector, measure, output"},
     {"[pile.extra]\nx = 1\n",
-     "error: bad.toml:1: pile.extra: unknown key; expected one of: file, start, disks, d_min, d_max, "
-     "density, box_length, column_fraction, seed, max_steps"},
+     "error: bad.toml:1: pile.extra: unknown key; expected one of: file, start, disks, d_min, "
+     "d_max, density, box_length, column_fraction, seed, max_steps"},
     // Wrong TOML types.
     {"[pile]\ndisks = \"many\"\n",
      "error: bad.toml:2: pile.disks: expected an integer, got a string"},
