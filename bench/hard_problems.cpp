@@ -82,8 +82,7 @@ void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, dou
   }
 }
 
-int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing,
-            bool defaults) {
+int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing, bool defaults) {
   World w = read_snapshot(pile).world;
   fs::create_directories(out);
   StepSettings s = paper_step_settings(2e-3);

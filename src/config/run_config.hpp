@@ -28,14 +28,15 @@ struct OutputSettings {
 };
 
 struct RunConfig {
-  std::string name = "run";   // name of the run (its directory name)
-  DepositionSettings pile;    // the deposited pile (unused when pile_file is set)
-  std::string pile_file;      // empty: deposit a pile; else start from this saved pile
-  double gravity = 9.81;      // |g| [m/s²]
-  ContactLaw contact;         // friction coefficients
-  double alert_factor = 0.1;  // alert distance = alert_factor × r_min [-]
-  double h = 2e-4;            // time step [s]
-  double theta = 0.5;         // θ of the θ-method [-]
+  std::string name = "run";         // name of the run (its directory name)
+  DepositionSettings pile;          // the deposited pile (unused when pile_file is set)
+  std::string pile_file;            // empty: deposit a pile; else start from this saved pile
+  std::string pile_start = "auto";  // from pile_file: new | continue | auto (run_loop.cpp)
+  double gravity = 9.81;            // |g| [m/s²]
+  ContactLaw contact;               // friction coefficients
+  double alert_factor = 0.1;        // alert distance = alert_factor × r_min [-]
+  double h = 2e-4;                  // time step [s]
+  double theta = 0.5;               // θ of the θ-method [-]
   SolverSettings solver;
   ProtocolSettings protocol;
   DetectorSettings detector;

@@ -5,6 +5,7 @@
 #   restart  byte streams, World bytes, checkpoints (exact restart)
 #   hdf5     HDF5 files: snapshots, piles, contact tables, contact-problem dumps
 #   render   pictures (PNG) and ParaView files (VTP, PVD)
+#   exchange piles and contact networks as CSV and LAMMPS data files (other codes)
 # unjam_io gathers them for the run layer.
 add_library(unjam_files files/atomic_file.cpp files/json_writer.cpp)
 target_include_directories(unjam_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/files)
@@ -27,6 +28,10 @@ add_library(unjam_render render/raster_image.cpp render/pile_picture.cpp render/
 target_include_directories(unjam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG)
 
+add_library(unjam_exchange exchange/pile_exchange.cpp)
+target_include_directories(unjam_exchange PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/exchange)
+target_link_libraries(unjam_exchange PUBLIC unjam_files unjam_measure)
+
 add_library(unjam_io INTERFACE)
 target_link_libraries(unjam_io INTERFACE unjam_files unjam_series unjam_restart unjam_hdf5
-                                         unjam_render)
+                                         unjam_render unjam_exchange)

@@ -21,9 +21,12 @@ struct Box {
   // detection calls it for every disk and wall at every step.
   double distance(Wall wall, Vec2 p) const {
     switch (wall) {
-      case Wall::bottom: return p.y;
-      case Wall::left: return p.x;
-      case Wall::right: return length - p.x;
+      case Wall::bottom:
+        return p.y;
+      case Wall::left:
+        return p.x;
+      case Wall::right:
+        return length - p.x;
     }
     return 0.0;
   }

@@ -35,8 +35,12 @@ double Disks::mean_mass() const {
   return size() == 0 ? 0.0 : std::accumulate(m.begin(), m.end(), 0.0) / size();
 }
 
-double Disks::min_radius() const { return *std::min_element(r.begin(), r.end()); }
-double Disks::max_radius() const { return *std::max_element(r.begin(), r.end()); }
+double Disks::min_radius() const {
+  return *std::min_element(r.begin(), r.end());
+}
+double Disks::max_radius() const {
+  return *std::max_element(r.begin(), r.end());
+}
 
 double kinetic_energy(const Disks& d) {
   double e = 0.0;

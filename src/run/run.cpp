@@ -4,8 +4,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-
 #include "atomic_file.hpp"
+#include "pile_start.hpp"
 #include "run_files.hpp"
 #include "run_loop.hpp"
 
@@ -27,7 +27,6 @@ std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
   return log;
 }
 
-
 }  // namespace
 
 bool run_is_complete(const std::filesystem::path& dir) {
@@ -44,6 +43,7 @@ void create_run(const RunConfig& config, const std::filesystem::path& dir,
   if (!config.pile_file.empty() && std::filesystem::path(config.pile_file).is_absolute() &&
       !std::filesystem::exists(config.pile_file))
     throw ConfigError("", 0, "pile.file", "no such file: " + config.pile_file);
+  check_pile_start(config);
   if (std::filesystem::exists(dir)) {
     if (!options.force)
       throw IoError("run directory " + dir.string() +

@@ -1,7 +1,5 @@
 #include "atomic_file.hpp"
 
-#include <regex>
-
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -9,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <regex>
 
 namespace unjam {
 namespace {
