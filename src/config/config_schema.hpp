@@ -124,6 +124,9 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.table("contact", "contact law and detection");
   v.field("mu_grain", c.contact.mu_grain, non_negative, "friction coefficient grain-grain [-]");
   v.field("mu_wall", c.contact.mu_wall, non_negative, "friction coefficient grain-wall [-]");
+  v.field("overlap_recovery", c.contact.overlap_recovery, Limits{0, 1},
+          "beta: an overlapping pair separates at beta |gap| / h, recovering that fraction of "
+          "its overlap per step; 0 keeps overlaps as SPEC 2.3 (never pushed out) [-]");
   v.field("alert_factor", c.alert_factor, positive,
           "alert distance = alert_factor x r_min: pairs closer than it are contacts [-]");
   v.table("time", "Moreau-Jean theta-method");

@@ -19,6 +19,10 @@ namespace unjam {
 struct ContactLaw {
   double mu_grain = 0.5;  // Coulomb coefficient grain–grain [-]
   double mu_wall = 0.5;   // Coulomb coefficient grain–wall [-]
+  // β: an overlapping pair separates at β |g_m| / h, recovering the fraction β of its overlap
+  // per step (gap_term, local_law.hpp); 0 = SPEC §2.3, overlaps kept, never pushed out [-].
+  // 0.01 with the adaptive check cadence: see gap_term for why, and the measurement.
+  double overlap_recovery = 0.0;
 };
 
 enum class ContactStatus : std::uint8_t { open = 0, stick = 1, slide = 2 };

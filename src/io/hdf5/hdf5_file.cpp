@@ -220,6 +220,9 @@ void Hdf5Location::set_attribute(const std::string& name, std::int64_t value) co
 double Hdf5Location::double_attribute(const std::string& name) const {
   return scalar<double>(name);
 }
+bool Hdf5Location::has_attribute(const std::string& name) const {
+  return H5Aexists(id(), name.c_str()) > 0;
+}
 std::int64_t Hdf5Location::int_attribute(const std::string& name) const {
   return scalar<std::int64_t>(name);
 }

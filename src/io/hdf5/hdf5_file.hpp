@@ -64,6 +64,7 @@ class Hdf5Location {
   void set_attribute(const std::string& name, std::int64_t value) const;
   void set_attribute(const std::string& name, const std::string& value) const;
   double double_attribute(const std::string& name) const;
+  bool has_attribute(const std::string& name) const;
   std::int64_t int_attribute(const std::string& name) const;
   std::string string_attribute(const std::string& name) const;
   // A string attribute of the dataset `dataset` of this location (units: "m", "rad/s", ...).

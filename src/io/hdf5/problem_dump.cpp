@@ -26,6 +26,7 @@ void write_problem(const Hdf5Location& file, const ContactProblem& p) {
   file.set_attribute("format", std::string(kFormat));
   file.set_attribute("version", kVersion);
   file.set_attribute("h", p.h);
+  file.set_attribute("overlap_recovery", p.overlap_recovery);
   const Hdf5Location bodies = file.create_group("bodies");
   for (const auto& [name, field] : kBodyColumns) {
     std::vector<double> column;
@@ -67,6 +68,9 @@ ContactProblem read_contact_problem(const std::filesystem::path& path) {
         fmt::format("{} is not an unjam contact problem of version {}", path.string(), kVersion));
   ContactProblem p;
   p.h = file.double_attribute("h");
+  // Dumps written before overlap recovery have none: β = 0, the law they were solved with.
+  if (file.has_attribute("overlap_recovery"))
+    p.overlap_recovery = file.double_attribute("overlap_recovery");
   p.bodies = read_bodies(file.open_group("bodies"));
   p.contacts = read_contact_table(file.open_group("contacts"));
   return p;
