@@ -9,6 +9,8 @@ namespace unjam::cli {
 // resumable (unjam resume DIR).
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+// The most runs at once (--jobs): each is a process and a thread; more fail to start.
+constexpr int kMaxJobs = 256;
 
 void add_config_command(CLI::App& app);
 void add_run_commands(CLI::App& app);  // deposit, run, resume

@@ -6,12 +6,15 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 
 #include "child_process.hpp"
 #include "commands.hpp"
+#include "config_limits.hpp"
 #include "ensemble.hpp"
 #include "interrupt.hpp"
 #include "protocol_catalogue.hpp"
+#include "run_lock.hpp"
 
 #ifndef UNJAM_PYTHON_DIR
 #define UNJAM_PYTHON_DIR ""
@@ -61,6 +64,9 @@ int run_and_report(const EnsembleSpec& spec, const std::string& dir, int jobs, b
   MpiSession mpi;
   EnsembleOptions o{jobs, mpi.rank(), mpi.size(), force, true, self_program()};
   prepare_ensemble(spec, dir, o);
+  // Rank 0 holds the ensemble's lock for everyone: a second ensemble on DIR is refused.
+  std::optional<DirectoryLock> lock;
+  if (mpi.rank() == 0) lock.emplace(dir, "ensemble");
   mpi.barrier();
   install_interrupt_handlers();
   EnsembleOutcome out;
@@ -98,7 +104,7 @@ void add_ensemble_commands(CLI::App& app) {
     cmd->add_option("-o,--output", a->out,
                     "ensemble directory (default: CONFIG's name without .toml)");
     cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, kMaxJobs));
     cmd->add_flag("--force", a->force,
                   "accept an ensemble directory made from another specification");
     cmd->callback([a] {
@@ -118,9 +124,10 @@ void add_ensemble_commands(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "reproduce", "the paper's numerical experiment: piles, all protocols, Figs. 2-15, report");
     cmd->add_option("--preset", a->preset, "quick | paper (or any run preset)");
-    cmd->add_option("--piles", a->piles, "number of piles (default: quick 8, paper 50)");
+    cmd->add_option("--piles", a->piles, "number of piles (default: quick 8, paper 50)")
+        ->check(CLI::Range(1, kMaxPiles));
     cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, kMaxJobs));
     cmd->add_option("-o,--output", a->out, "ensemble directory (default: reproduce-PRESET)");
     cmd->add_flag("--force", a->force,
                   "accept an ensemble directory made from another specification");

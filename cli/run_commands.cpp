@@ -54,8 +54,8 @@ void add_run_like(CLI::App& app, const char* name, const char* help, bool deposi
       config.pile_file = std::filesystem::absolute(config.pile_file).string();
     const std::string dir = args->out.empty() ? "runs/" + config.name : args->out;
     const RunOptions options{args->force, args->quiet};
+    install_interrupt_handlers();  // before any write: SIGXFSZ ignored, signals held
     create_run(config, dir, options);
-    install_interrupt_handlers();
     exit_with(execute_run(dir, options));
   });
 }
@@ -81,12 +81,15 @@ void add_run_commands(CLI::App& app) {
                false);
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
+  auto accept = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
   cmd->add_option("DIR", *dir, "run directory")->required()->check(CLI::ExistingDirectory);
   cmd->add_flag("-q,--quiet", *quiet, "no progress or warnings on the terminal");
-  cmd->callback([dir, quiet] {
+  cmd->add_flag("--accept-changed-config", *accept,
+                "continue although config.toml changed since the run began");
+  cmd->callback([dir, quiet, accept] {
     install_interrupt_handlers();
-    exit_with(execute_run(*dir, RunOptions{false, *quiet}));
+    exit_with(execute_run(*dir, RunOptions{false, *quiet, *accept}));
   });
 }
 

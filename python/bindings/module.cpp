@@ -53,8 +53,9 @@ py::dict measure(const PyWorld& w, const py::object& config, const PyWorld* refe
   return d;
 }
 
-// A whole run in `out_dir`, as `unjam run`: SIGINT/SIGTERM checkpoint and stop it (status
-// "interrupted", resumable with `unjam resume` or resume=True), Python's handlers restored after.
+// A whole run in `out_dir`, as `unjam run`: SIGINT/SIGTERM/SIGHUP/SIGQUIT checkpoint and stop it
+// (status "interrupted", resumable with `unjam resume` or resume=True), Python's handlers restored
+// after.
 py::dict run(const py::object& config, const std::filesystem::path& out_dir, bool force, bool quiet,
              bool resume) {
   RunOutcome outcome;
@@ -63,22 +64,10 @@ py::dict run(const py::object& config, const std::filesystem::path& out_dir, boo
     if (!c.pile_file.empty()) c.pile_file = std::filesystem::absolute(c.pile_file).string();
     create_run(c, out_dir, RunOptions{force, quiet});
   }
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, nullptr, &old_int);
-  sigaction(SIGTERM, nullptr, &old_term);
   {
     py::gil_scoped_release release;
-    install_interrupt_handlers();
-    try {
-      outcome = execute_run(out_dir, RunOptions{false, quiet});
-    } catch (...) {
-      sigaction(SIGINT, &old_int, nullptr), sigaction(SIGTERM, &old_term, nullptr);
-      reset_interrupt();
-      throw;
-    }
-    sigaction(SIGINT, &old_int, nullptr), sigaction(SIGTERM, &old_term, nullptr);
-    reset_interrupt();
+    const InterruptScope interrupts;  // SIGINT, SIGTERM, SIGHUP, SIGQUIT; Python's restored after
+    outcome = execute_run(out_dir, RunOptions{false, quiet});
   }
   const char* status = outcome.status == RunStatus::complete      ? "complete"
                        : outcome.status == RunStatus::interrupted ? "interrupted"

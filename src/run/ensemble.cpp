@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "atomic_file.hpp"
@@ -12,6 +13,7 @@
 #include "ensemble_plan.hpp"
 #include "interrupt.hpp"
 #include "run.hpp"
+#include "run_directory.hpp"
 
 namespace unjam {
 namespace {
@@ -60,8 +62,14 @@ void prepare_ensemble(const EnsembleSpec& spec, const std::filesystem::path& dir
     throw IoError("ensemble directory " + dir.string() +
                   " holds another ensemble (ensemble.toml differs): pass --force or choose another "
                   "directory");
-  if (o.rank != 0) return;
+  if (o.rank != 0) return;  // the others would see rank 0's first files and judge wrongly
+  std::error_code ec;
+  if (std::filesystem::exists(dir) && !std::filesystem::exists(spec_file) &&
+      !has_directory_marker(dir) && !std::filesystem::is_empty(dir, ec))
+    throw IoError("ensemble directory " + dir.string() +
+                  " exists and holds files that are not unjam's: choose another directory");
   std::filesystem::create_directories(dir);
+  if (!has_directory_marker(dir)) write_directory_marker(dir, "ensemble");
   write_file_atomically(spec_file, text);
   write_file_atomically(dir / "ensemble.json",
                         ensemble_index_json(plan_ensemble(spec, ensemble_base_config(spec))));
@@ -88,7 +96,11 @@ EnsembleOutcome run_ensemble(const EnsembleSpec& spec, const std::filesystem::pa
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
+  try {
+    for (int j = 0; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
+  } catch (const std::system_error& e) {  // no more threads: fewer jobs, not a terminate
+    if (pool.empty()) throw IoError(fmt::format("cannot start a job thread: {}", e.what()));
+  }
   for (std::thread& t : pool) t.join();
   // A signal between two runs ends the chains without interrupting a run.
   outcome.interrupted = outcome.interrupted || interrupt_requested();

@@ -14,8 +14,22 @@ void install_interrupt_handlers() {
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  for (int sig : kInterruptSignals) sigaction(sig, &sa, nullptr);
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
+  // instead of killing the run mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
+}
+
+InterruptScope::InterruptScope() {
+  for (std::size_t k = 0; k < std::size(kInterruptSignals); ++k)
+    sigaction(kInterruptSignals[k], nullptr, &saved_[k]);
+  install_interrupt_handlers();
+}
+
+InterruptScope::~InterruptScope() {
+  for (std::size_t k = 0; k < std::size(kInterruptSignals); ++k)
+    sigaction(kInterruptSignals[k], &saved_[k], nullptr);
+  reset_interrupt();
 }
 
 bool interrupt_requested() {

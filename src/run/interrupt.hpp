@@ -1,8 +1,13 @@
-// SIGINT and SIGTERM do not kill a run: they set a flag; the run finishes its step, writes a
-// checkpoint and exits with kExitResumable.
+// SIGINT, SIGTERM, SIGHUP (the terminal closed) and SIGQUIT do not kill a run: they set a
+// flag; the run finishes its step, writes a checkpoint and exits with kExitResumable.
 #pragma once
 
+#include <csignal>
+#include <iterator>
+
 namespace unjam {
+
+constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 
 constexpr int kExitResumable = 75;  // EX_TEMPFAIL: interrupted, `unjam resume DIR` continues
 
@@ -12,5 +17,18 @@ bool interrupt_requested();
 int interrupt_signal();
 // Forgets a received signal (an embedding, like the Python module, that runs again after one).
 void reset_interrupt();
+
+// The handlers of kInterruptSignals installed for its lifetime, the previous ones restored
+// after (and the flag reset): for an embedding with handlers of its own, like Python.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction saved_[std::size(kInterruptSignals)] = {};
+};
 
 }  // namespace unjam

@@ -6,7 +6,9 @@
 
 #include "atomic_file.hpp"
 #include "pile_start.hpp"
+#include "run_directory.hpp"
 #include "run_files.hpp"
+#include "run_lock.hpp"
 #include "run_loop.hpp"
 
 namespace unjam {
@@ -27,6 +29,25 @@ std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
   return log;
 }
 
+std::uint64_t config_hash(const RunPaths& paths) {
+  return text_hash(resolved_config_toml(load_config(paths.config())));
+}
+
+// The configuration of the run in `paths`, refused if it changed since the run was created.
+RunConfig checked_config(const RunPaths& paths, const RunOptions& options) {
+  RunConfig config = load_config(paths.config());
+  const std::optional<std::uint64_t> stored = marker_config_hash(paths.dir);
+  const std::uint64_t now = text_hash(resolved_config_toml(config));
+  if (!stored || *stored == now) return config;
+  if (!options.accept_changed_config)
+    throw ConfigError(
+        paths.config().string(), 0, "",
+        "changed since the run was created (its resolved configuration differs): "
+        "restore it, or pass --accept-changed-config to continue with mixed settings");
+  write_directory_marker(paths.dir, "run", now);
+  return config;
+}
+
 }  // namespace
 
 bool run_is_complete(const std::filesystem::path& dir) {
@@ -44,15 +65,20 @@ void create_run(const RunConfig& config, const std::filesystem::path& dir,
       !std::filesystem::exists(config.pile_file))
     throw ConfigError("", 0, "pile.file", "no such file: " + config.pile_file);
   check_pile_start(config);
-  if (std::filesystem::exists(dir)) {
+  std::error_code ec;
+  if (std::filesystem::exists(std::filesystem::symlink_status(dir, ec))) {
     if (!options.force)
       throw IoError("run directory " + dir.string() +
                     " exists: pass --force to replace it, or `unjam resume " + dir.string() + "`");
+    check_replaceable(dir);
+    const DirectoryLock busy(dir, "run");  // not while another process runs there
     std::filesystem::remove_all(dir);
   }
   std::filesystem::create_directories(dir);
   const RunPaths paths(dir);
+  write_directory_marker(dir, "run");
   write_file_atomically(paths.config(), resolved_config_toml(config));
+  write_directory_marker(dir, "run", config_hash(paths));
   write_provenance(paths, config);
 }
 
@@ -60,9 +86,11 @@ RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& optio
   const RunPaths paths(dir);
   if (!std::filesystem::exists(paths.config()))
     throw IoError("not a run directory (no config.toml): " + dir.string());
+  const DirectoryLock lock(dir, "run");
   if (run_is_complete(dir)) return {RunStatus::already_complete};
+  RunConfig config = checked_config(paths, options);
   remove_stale_temporaries(dir);
-  RunLoop loop(load_config(paths.config()), paths, options, run_logger(paths, options.quiet));
+  RunLoop loop(std::move(config), paths, options, run_logger(paths, options.quiet));
   loop.start();
   return loop.run();
 }

@@ -25,19 +25,25 @@ struct RunOutcome {
 };
 
 struct RunOptions {
-  bool force = false;  // replace an existing directory
-  bool quiet = false;  // no progress on stderr
+  bool force = false;                  // replace an existing directory unjam created
+  bool quiet = false;                  // no progress on stderr
+  bool accept_changed_config = false;  // resume although config.toml changed since creation
 };
 
-// Makes `dir` with config.toml (every value written out) and provenance.json. Refuses an
-// existing directory unless options.force.
+// Makes `dir` with its marker (run_directory.hpp: the hash of the resolved configuration),
+// config.toml (every value written out) and provenance.json. Refuses an existing directory
+// unless options.force, and even then anything but a directory unjam created (or an empty one)
+// or a directory another process holds (run_lock.hpp).
 void create_run(const RunConfig& config, const std::filesystem::path& dir,
                 const RunOptions& options);
 
 // True when the run in `dir` has finished (its summary says complete).
 bool run_is_complete(const std::filesystem::path& dir);
 
-// Runs (or resumes) the run in `dir` to its end or to an interrupt (SIGINT/SIGTERM).
+// Runs (or resumes) the run in `dir` to its end or to an interrupt (SIGINT, SIGTERM, SIGHUP,
+// SIGQUIT), holding the directory's lock throughout. Refuses a config.toml whose resolved
+// configuration differs from the one the run was created with, unless
+// options.accept_changed_config (then the marker takes the new hash).
 RunOutcome execute_run(const std::filesystem::path& dir, const RunOptions& options);
 
 }  // namespace unjam

@@ -40,12 +40,13 @@ def read_series(run_dir):
 
 def output_files(run_dir):
     """Every output file of a run that must be identical between two runs of one configuration:
-    all but the log, the wall-clock timings and the checkpoints."""
+    all but the log, the wall-clock timings, the checkpoints and the lock (its holder's pid)."""
     root = pathlib.Path(run_dir)
     files = {}
     for p in sorted(root.rglob("*")):
         rel = p.relative_to(root).as_posix()
-        if p.is_file() and rel not in ("log.txt", "timing.csv") and not rel.startswith("checkpoint/"):
+        if (p.is_file() and rel not in ("log.txt", "timing.csv", ".unjam-lock")
+                and not rel.startswith("checkpoint/")):
             files[rel] = p.read_bytes()
     return files
 
