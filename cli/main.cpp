@@ -1,13 +1,17 @@
 // unjam: contact dynamics of tilted 2D granular piles. See README.md.
 #include <fmt/core.h>
 
+#include <csignal>
 #include <exception>
 
 #include "commands.hpp"
+#include "one_line.hpp"
 #include "pile_exchange.hpp"
 #include "run_config.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) fails a write with EFBIG, reported like a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "unjam: contact dynamics (Moreau-Jean, NLGS, exact Coulomb) of tilted 2D granular piles"};
   app.require_subcommand(1);
@@ -21,15 +25,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // A usage error: one line and exit 2, not CLI11's two lines and codes 105-109.
+    fmt::print(stderr, "error: {} (see unjam --help)\n", unjam::cli::one_line(e.what()));
+    return unjam::cli::kExitBadInput;
   } catch (const unjam::PileError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", unjam::cli::one_line(e.what()));
     return unjam::cli::kExitBadInput;
   } catch (const unjam::ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr, "{}\n", unjam::cli::one_line(e.what()));
     return unjam::cli::kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "error: {}\n", unjam::cli::one_line(e.what()));
     return unjam::cli::kExitFailure;
   }
   return 0;

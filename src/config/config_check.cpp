@@ -5,6 +5,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "config_limits.hpp"
 #include "config_schema.hpp"
 #include "config_text.hpp"
 
@@ -135,6 +136,7 @@ std::vector<ConfigIssue> config_issues(const RunConfig& config) {
   visit_fields(copy, checker);
   check_relations(config, issues);
   check_segments(config.protocol, issues);
+  check_physical_limits(config, issues);
   return issues;
 }
 
@@ -143,6 +145,7 @@ std::vector<ConfigIssue> ensemble_issues(const EnsembleSpec& spec) {
   EnsembleSpec copy = spec;  // the schema visits mutable members; nothing is changed
   RangeChecker checker(issues, "");
   visit_ensemble_fields(copy, checker);
+  check_ensemble_limits(spec, issues);
   return issues;
 }
 

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "config_check.hpp"
+#include "config_limits.hpp"
 #include "config_presets.hpp"
 #include "config_schema.hpp"
 #include "config_text.hpp"
@@ -339,6 +340,7 @@ std::string one_line(std::string_view text) {
 }
 
 toml::table parse_toml(std::string_view toml_text, std::string_view file_name) {
+  check_toml_nesting(toml_text, file_name);  // toml++ recurses: bound the depth first
   try {
     return toml::parse(toml_text, file_name);
   } catch (const toml::parse_error& e) {

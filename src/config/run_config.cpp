@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "config_check.hpp"
+#include "config_limits.hpp"
 
 namespace unjam {
 namespace {
@@ -32,9 +33,16 @@ StepSettings step_settings(const RunConfig& config, double r_min) {
 
 std::string config_file_text(const std::filesystem::path& file) {
   std::error_code error;
+  // Checked before opening: opening a FIFO blocks until a writer comes, a device never ends.
+  if (!std::filesystem::is_regular_file(file, error))
+    throw ConfigError(
+        file.string(), 0, "",
+        std::filesystem::exists(file, error) ? "not a regular file" : "cannot read the file");
+  if (std::filesystem::file_size(file, error) > kMaxConfigBytes)
+    throw ConfigError(file.string(), 0, "",
+                      "larger than " + std::to_string(kMaxConfigBytes) + " bytes");
   std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file, error) || !in)
-    throw ConfigError(file.string(), 0, "", "cannot read the file");
+  if (!in) throw ConfigError(file.string(), 0, "", "cannot read the file");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw ConfigError(file.string(), 0, "", "cannot read the file");
   return text;

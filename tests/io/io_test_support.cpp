@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
 
@@ -52,7 +53,8 @@ World make_test_world(std::uint64_t seed, int n_disks, int n_contacts) {
   for (int i = 0; i < n_disks; ++i) {
     const Vec2 centre{(i % per_row + 0.5) * 2 * r + rng.uniform(-0.1, 0.1) * r,
                       (i / per_row + 0.5) * 2 * r + rng.uniform(-0.1, 0.1) * r};
-    w.disks.add(centre, r * rng.uniform(0.8, 1.2), 2600.0);
+    // Radii up to 0.9 r against centres 1.8 r apart at least: no overlap (check_world).
+    w.disks.add(centre, r * rng.uniform(0.7, 0.9), 2600.0);
     w.disks.vx.back() = rng.uniform(-0.1, 0.1);
     w.disks.vy.back() = rng.uniform(-0.1, 0.1);
     w.disks.w.back() = rng.uniform(-10.0, 10.0);
@@ -60,6 +62,12 @@ World make_test_world(std::uint64_t seed, int n_disks, int n_contacts) {
   }
   if (n_disks > 0) w.disks.vx[0] = -0.0;
   for (int k = 0; k < n_contacts; ++k) w.contacts.push_back(random_contact(rng, n_disks, k));
+  // Sorted by (a, b) and each pair once, as detection makes them (check_world).
+  std::stable_sort(w.contacts.begin(), w.contacts.end(), pair_less);
+  w.contacts.erase(
+      std::unique(w.contacts.begin(), w.contacts.end(),
+                  [](const Contact& p, const Contact& q) { return p.a == q.a && p.b == q.b; }),
+      w.contacts.end());
   w.gravity = 9.81;
   w.tilt_deg = 0.1;  // not exactly representable: a decimal-text round trip would show it
   w.step = 123456789012LL;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "atomic_file.hpp"
@@ -50,8 +51,9 @@ TEST(SnapshotHdf5, ReadableByH5pyWithTheDerivedForces) {
   const test::ScratchDir dir("snapshot_h5py");
   const World world = test::make_test_world(14, 40, 64);
   write_snapshot(dir / "s.h5", world, kH);
-  EXPECT_EQ(test::run_python_check("check_snapshot.py", (dir / "s.h5").string() + " 40 64 0.0002"),
-            0);
+  const std::string args =
+      (dir / "s.h5").string() + " 40 " + std::to_string(world.contacts.size()) + " 0.0002";
+  EXPECT_EQ(test::run_python_check("check_snapshot.py", args), 0);
 }
 
 TEST(SnapshotHdf5, RejectsOtherFilesAndBadTimeStep) {

@@ -11,6 +11,7 @@
 #include "atomic_file.hpp"
 #include "force_columns.hpp"
 #include "round_trip_text.hpp"
+#include "world_check.hpp"
 
 namespace unjam {
 namespace {
@@ -133,6 +134,9 @@ World world_from_arrays(const PileArrays& p, const std::string& where) {
   d.vy = or_zeros(p.vy, n);
   d.w = or_zeros(p.w, n);
   d.phi = or_zeros(p.phi, n);
+  // The checks every reader of a state makes: two disks at least, overlaps, one density.
+  if (const auto fault = check_world(world))
+    fail(where, fmt::format("{}[{}]: {}", fault->dataset, fault->index, fault->reason));
   return world;
 }
 

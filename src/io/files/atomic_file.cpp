@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -98,9 +99,24 @@ void write_file_atomically(const fs::path& path, std::string_view text) {
                                   reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
+void require_regular_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) throw IoError(fmt::format("cannot read {}: {}", path.string(), ec.message()));
+  if (!fs::is_regular_file(st))
+    throw IoError(fmt::format("cannot read {}: not a regular file", path.string()));
+}
+
 std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  require_regular_file(path);
+  // O_NONBLOCK: should the file be swapped for a FIFO after the check, open does not block.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw IoError(fmt::format("cannot read {}: {}", path.string(), errno_text()));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw IoError(fmt::format("cannot read {}: not a regular file", path.string()));
+  }
   std::vector<std::uint8_t> out;
   std::uint8_t buffer[1 << 16];
   for (;;) {

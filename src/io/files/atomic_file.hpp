@@ -36,7 +36,11 @@ void write_file_atomically_with(
 // under `dir`, recursively. Returns how many were removed. Call it before resuming work there.
 std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 
-// The whole content of `path`; throws IoError if it cannot be read.
+// Throws IoError unless `path` is a regular file (after symbolic links): called before opening
+// any input, since opening a FIFO blocks until a writer comes and a device never ends.
+void require_regular_file(const std::filesystem::path& path);
+
+// The whole content of `path`; throws IoError if it cannot be read or is not a regular file.
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path);
 
 }  // namespace unjam

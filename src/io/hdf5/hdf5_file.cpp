@@ -75,6 +75,44 @@ Handle untimed(hid_t plist_class, const std::string& where, const std::string& n
   return plist;
 }
 
+// FNV-1a 64 of a dataset's values as little-endian bytes (the file's order on every machine we
+// build for), stored as the dataset's attribute `checksum` and verified on every read, so a
+// bit flip in the data is an error, not a silently different result.
+template <typename T>
+std::uint64_t checksum(const std::vector<T>& values) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  for (std::size_t k = 0; k < values.size() * sizeof(T); ++k) h = (h ^ bytes[k]) * 0x100000001B3ULL;
+  return h;
+}
+
+constexpr const char* kChecksum = "checksum";
+
+void write_checksum(hid_t set, std::uint64_t value, const std::string& where,
+                    const std::string& name) {
+  const Handle space(checked(H5Screate(H5S_SCALAR), where, name, "H5Screate"), H5Sclose);
+  const Handle attr(
+      checked(H5Acreate2(set, kChecksum, H5T_STD_U64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              where, name, "H5Acreate checksum"),
+      H5Aclose);
+  checked(H5Awrite(attr.get(), H5T_NATIVE_UINT64, &value), where, name, "H5Awrite checksum");
+}
+
+// Files written before checksums have none: they are read unverified.
+void verify_checksum(hid_t set, std::uint64_t value, const std::string& where,
+                     const std::string& name) {
+  if (H5Aexists(set, kChecksum) <= 0) return;
+  const Handle attr(checked(H5Aopen(set, kChecksum, H5P_DEFAULT), where, name, "H5Aopen"),
+                    H5Aclose);
+  std::uint64_t stored = 0;
+  checked(H5Aread(attr.get(), H5T_NATIVE_UINT64, &stored), where, name, "H5Aread checksum");
+  if (stored != value)
+    throw IoError(
+        fmt::format("hdf5 {}/{}: checksum mismatch (stored {:016x}, data {:016x}): "
+                    "the file is corrupted",
+                    where, name, stored, value));
+}
+
 }  // namespace
 
 Hdf5Session::Hdf5Session() : lock_(hdf5_mutex()) {
@@ -115,7 +153,28 @@ Hdf5Location Hdf5Location::create_file(const std::filesystem::path& path) {
   return Hdf5Location(id, true, p);
 }
 
+Hdf5Location Hdf5Location::create_memory_file(const std::string& name) {
+  const Handle fcpl = untimed(H5P_FILE_CREATE, name, "");
+  const Handle fapl(checked(H5Pcreate(H5P_FILE_ACCESS), name, "", "H5Pcreate"), H5Pclose);
+  checked(H5Pset_fapl_core(fapl.get(), 1 << 16, false), name, "", "H5Pset_fapl_core");
+  const hid_t id = checked(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), name, "",
+                           "H5Fcreate (memory)");
+  return Hdf5Location(id, true, name);
+}
+
+std::vector<std::uint8_t> Hdf5Location::take_image() {
+  checked(H5Fflush(id_, H5F_SCOPE_GLOBAL), where_, "", "H5Fflush");
+  const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
+  if (size < 0) fail(where_, "", "H5Fget_file_image");
+  std::vector<std::uint8_t> image(static_cast<std::size_t>(size));
+  if (H5Fget_file_image(id_, image.data(), image.size()) != size)
+    fail(where_, "", "H5Fget_file_image");
+  close();
+  return image;
+}
+
 Hdf5Location Hdf5Location::open_file(const std::filesystem::path& path) {
+  require_regular_file(path);
   const std::string p = path.string();
   const hid_t id = checked(H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), p, "", "H5Fopen");
   return Hdf5Location(id, true, p);
@@ -143,6 +202,7 @@ void Hdf5Location::write_array(const std::string& name, std::span<const T> value
                                       H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                            where_, name, "H5Dcreate"),
                    H5Dclose);
+  write_checksum(set.get(), checksum(std::vector<T>(values.begin(), values.end())), where_, name);
   if (values.empty()) return;  // nothing to write, and no buffer to give
   checked(H5Dwrite(set.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
           where_, name, "H5Dwrite");
@@ -158,10 +218,16 @@ std::vector<T> Hdf5Location::read_array(const std::string& name) const {
   hsize_t dims[1] = {0};
   if (H5Sget_simple_extent_ndims(space.get()) != 1) fail(where_, name, "rank-1 check");
   checked(H5Sget_simple_extent_dims(space.get(), dims, nullptr), where_, name, "extent");
+  // A hostile extent must not allocate without bound: the data cannot exceed the file.
+  const Handle file(checked(H5Iget_file_id(set.get()), where_, name, "H5Iget_file_id"), H5Fclose);
+  hsize_t file_size = 0;
+  if (H5Fget_filesize(file.get(), &file_size) < 0 || dims[0] > file_size / sizeof(T) + 1)
+    fail(where_, name, fmt::format("extent check ({} values)", dims[0]).c_str());
   std::vector<T> out(dims[0]);
-  if (out.empty()) return out;
-  checked(H5Dread(set.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
-          where_, name, "H5Dread");
+  if (!out.empty())
+    checked(H5Dread(set.get(), H5Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+            where_, name, "H5Dread");
+  verify_checksum(set.get(), checksum(out), where_, name);
   return out;
 }
 

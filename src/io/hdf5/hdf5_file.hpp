@@ -43,6 +43,14 @@ class Hdf5Location {
   static Hdf5Location create_file(const std::filesystem::path& path);
   static Hdf5Location open_file(const std::filesystem::path& path);
 
+  // A new file in memory (HDF5's core driver, no backing store): `name` is for messages.
+  // take_image() then gives its bytes for write_file_atomically, so a full disk fails in our
+  // checked write, never inside HDF5 (whose failed close left a broken file id that crashed
+  // the program at exit).
+  static Hdf5Location create_memory_file(const std::string& name);
+  // The bytes of a file made by create_memory_file; closes it.
+  std::vector<std::uint8_t> take_image();
+
   // Closes now, throwing IoError if HDF5 cannot flush (the destructor closes silently).
   void close();
 

@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "atomic_file.hpp"
 #include "contact_table_hdf5.hpp"
 #include "disk_arrays.hpp"
 #include "force_columns.hpp"
 #include "hdf5_file.hpp"
+#include "world_check.hpp"
 
 namespace unjam {
 namespace {
@@ -90,11 +93,10 @@ void write_snapshot(const std::filesystem::path& path, const World& world, doubl
                     std::span<const std::uint8_t> run_state) {
   if (!(h > 0)) throw std::invalid_argument("write_snapshot: the time step h must be > 0");
   const Hdf5Session session;
-  write_file_atomically_with(path, [&](const std::filesystem::path& temp) {
-    Hdf5Location file = Hdf5Location::create_file(temp);
-    write_world(file, world, h, run_state);
-    file.close();
-  });
+  // Built in memory, then written by the one checked atomic writer (a full disk is an IoError).
+  Hdf5Location file = Hdf5Location::create_memory_file(path.string());
+  write_world(file, world, h, run_state);
+  write_file_atomically(path, file.take_image());
 }
 
 Snapshot read_snapshot(const std::filesystem::path& path) {
@@ -114,6 +116,11 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   s.world.contacts = read_contact_table(file.open_group("contacts"));
   if (H5Lexists(file.id(), "run", H5P_DEFAULT) > 0)
     s.run_state = file.open_group("run").read_uint8s("state");
+  if (!std::isfinite(s.h) || !(s.h > 0))
+    throw IoError(fmt::format("{}: h: time step {} s is not > 0", path.string(), s.h));
+  if (const auto fault = check_world(s.world))
+    throw IoError(
+        fmt::format("{}: {}[{}]: {}", path.string(), fault->dataset, fault->index, fault->reason));
   return s;
 }
 

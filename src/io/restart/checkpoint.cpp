@@ -10,6 +10,7 @@
 #include "byte_stream.hpp"
 #include "state_hash.hpp"
 #include "world_bytes.hpp"
+#include "world_check.hpp"
 
 namespace unjam {
 namespace {
@@ -98,6 +99,8 @@ std::string decode(const Checked& c, LoadedCheckpoint& out) {
     out.world = get_world(in);
     out.run_state = in.get_vector<std::uint8_t>();
     if (!in.at_end()) return fmt::format("{} bytes after the payload", in.remaining());
+    if (const auto fault = check_world(out.world))
+      return fmt::format("{}[{}]: {}", fault->dataset, fault->index, fault->reason);
   } catch (const ByteStreamError& e) {
     return e.what();
   }
