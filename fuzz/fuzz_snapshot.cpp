@@ -1,0 +1,23 @@
+// Fuzz target: the HDF5 snapshot and pile reader (read_snapshot, with its checksums and
+// check_world). Any file must give a Snapshot or an IoError. HDF5 reads files, not memory, so
+// the input goes to a file of this process first.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "atomic_file.hpp"
+#include "snapshot_hdf5.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("unjam_fuzz_snapshot_" + std::to_string(getpid()));
+  unjam::write_file_atomically(file, std::span<const std::uint8_t>(data, size));
+  try {
+    unjam::read_snapshot(file);
+  } catch (const unjam::IoError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Fuzzes every reader of user files (configuration parsers, HDF5 snapshot reader, checkpoint
+# reader) with libFuzzer, AddressSanitizer and UBSan, built by Debian's clang in build-fuzz/:
+#   scripts/fuzz.sh [SECONDS]     SECONDS per target, default 60
+# Seeds come from fuzz/corpus/<target> (read only); new inputs go to build-fuzz/fuzz/found-*.
+# A crash leaves crash-* / leak-* / timeout-* files here and fails the script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+flags="-g -O1 -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DUNJAM_FUZZ=ON -DUNJAM_PYTHON=OFF \
+  "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_snapshot fuzz_checkpoint
+for target in config snapshot checkpoint; do
+  found=build-fuzz/fuzz/found-$target
+  mkdir -p "$found"
+  echo "fuzz: $target for $seconds s"
+  build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -print_final_stats=1 -timeout=10 \
+    -rss_limit_mb=2048 "$found" "fuzz/corpus/$target" 2>&1 | grep -E "^#|stat::|ERROR|SUMMARY"
+done
