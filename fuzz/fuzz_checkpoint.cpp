@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint64_t sum = h.value();
     std::memcpy(bytes.data() + 32, &sum, 8);
   }
-  unjam::write_file_atomically(unjam::checkpoint_path(dir, 0), bytes);
+  std::ofstream(unjam::checkpoint_path(dir, 0), std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   try {
     unjam::load_checkpoint(dir);
   } catch (const unjam::IoError&) {

@@ -12,10 +12,16 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DUNJAM_FUZZ=ON -DUNJAM_PYTHON=OFF \
   "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_snapshot fuzz_checkpoint
+# HDF5 (not instrumented) asks malloc for absurd sizes on corrupt metadata and handles the
+# NULL it gets: let it, as the real program does.
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp" ASAN_OPTIONS="allocator_may_return_null=1"
+status=0
 for target in config snapshot checkpoint; do
   found=build-fuzz/fuzz/found-$target
   mkdir -p "$found"
   echo "fuzz: $target for $seconds s"
   build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -print_final_stats=1 -timeout=10 \
-    -rss_limit_mb=2048 "$found" "fuzz/corpus/$target" 2>&1 | grep -E "^#|stat::|ERROR|SUMMARY"
+    -rss_limit_mb=2048 "$found" "fuzz/corpus/$target" 2>&1 |
+    grep -E "DONE|stat::|ERROR|SUMMARY|crash-|leak-|timeout-" || status=1
 done
+exit $status

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config git
   libcli11-dev libtomlplusplus-dev libfmt-dev libspdlog-dev libhdf5-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libopenmpi-dev openmpi-bin pybind11-dev
-  clang-format
+  clang-format clang libclang-rt-14-dev
   python3 python3-dev python3-numpy python3-matplotlib python3-h5py)
 
 missing=()

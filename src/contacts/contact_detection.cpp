@@ -18,8 +18,10 @@ void add_disk_disk_contact(std::vector<Contact>& contacts, const Disks& d, doubl
   const double ra = d.r[a], rb = d.r[b], ca = d.r[a] * d.inv_i[a], cb = d.r[b] * d.inv_i[b];
   const double w_nn = d.inv_m[a] + d.inv_m[b];
   const v2d inv_w = v2d{1.0, 1.0} / v2d{w_nn, w_nn + ra * ca + rb * cb};
-  contacts.emplace_back(a, b, n[0], n[1], ra, rb, ca, cb, gap, mu, inv_w[0], inv_w[1], 0.0, 0.0,
-                        ContactStatus::open);
+  // Braces, not emplace_back's parenthesised aggregate init, which clang 14 (the fuzz build)
+  // lacks.
+  contacts.push_back(Contact{a, b, n[0], n[1], ra, rb, ca, cb, gap, mu, inv_w[0], inv_w[1], 0.0,
+                             0.0, ContactStatus::open});
 }
 
 Contact disk_wall_contact(const Disks& d, Vec2 centre, const Box& box, Wall wall, std::int32_t b,
