@@ -50,8 +50,14 @@ std::filesystem::path self_program() {
 }
 
 // The aggregation or report of the ensemble in `dir`, by Debian's Python and python/unjam.
+// The source tree's python/ when it is there; else (an installed program) Python's own path,
+// where `cmake --install` put the package.
 int run_python(const char* module, const std::string& dir) {
-  const std::string path = std::string("PYTHONPATH=") + UNJAM_PYTHON_DIR;
+  const bool source_tree = std::filesystem::is_directory(UNJAM_PYTHON_DIR "/unjam");
+  const char* inherited = std::getenv("PYTHONPATH");
+  const std::string path = std::string("PYTHONPATH=") + (source_tree ? UNJAM_PYTHON_DIR
+                                                         : inherited ? inherited
+                                                                     : "");
   fmt::print("{} /usr/bin/python3 -m {} {}\n", path, module, dir);
   return run_process({"/usr/bin/python3", "-m", module, dir}, {path}) == 0 ? 0 : kExitFailure;
 }

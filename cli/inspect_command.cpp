@@ -7,6 +7,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "inspect_ensemble.hpp"
 #include "run_config.hpp"
 #include "run_paths.hpp"
 
@@ -43,9 +44,13 @@ void print_last_sample(const std::filesystem::path& series) {
 
 void add_inspect_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("inspect", "what a run is, how far it got, its key numbers");
-  cmd->add_option("DIR", *dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  CLI::App* cmd = app.add_subcommand(
+      "inspect", "what a run or an ensemble is, how far it got, its key numbers");
+  cmd->add_option("DIR", *dir, "run, ensemble or reproduce directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->callback([dir] {
+    if (is_ensemble_dir(*dir)) return inspect_ensemble(*dir);
     const RunPaths paths(*dir);
     const RunConfig config = load_config(paths.config());
     fmt::print("run         {}\n", paths.dir.string());

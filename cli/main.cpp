@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "conventions.hpp"
 #include "pile_exchange.hpp"
 #include "run_config.hpp"
 
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "unjam: contact dynamics (Moreau-Jean, NLGS, exact Coulomb) of tilted 2D granular piles"};
   app.require_subcommand(1);
+  unjam::cli::apply_conventions(app);  // before the subcommands, which inherit it
   unjam::cli::add_config_command(app);
   unjam::cli::add_run_commands(app);
   unjam::cli::add_inspect_command(app);

@@ -12,3 +12,5 @@ pybind11_add_module(unjam_python MODULE NO_EXTRAS module.cpp py_world.cpp py_con
 set_target_properties(unjam_python PROPERTIES OUTPUT_NAME _unjam
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(unjam_python PRIVATE unjam_run fmt::fmt)
+# Installed into the package, where _native.py looks last (cli/CMakeLists.txt installs it).
+install(TARGETS unjam_python LIBRARY DESTINATION ${UNJAM_PYTHON_INSTALL_DIR}/unjam)

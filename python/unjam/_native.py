@@ -3,7 +3,8 @@
 CMake writes it into BUILD/python/, not into the source tree: several build directories can
 coexist and `git status` stays clean. It is looked for in, in order: the directory named by
 the environment variable UNJAM_BUILD_DIR (its python/ sub-directory, or itself), then the
-repository's build/python/ (the README's build). Rejected: copying the .so into python/unjam/
+repository's build/python/ (the README's build), then this package's own directory (where
+`cmake --install` puts it). Rejected: copying the .so into python/unjam/
 (a stale module from another build would be imported silently).
 """
 import glob
@@ -22,6 +23,8 @@ def _candidates():
     if build:
         dirs += [pathlib.Path(build) / "python", pathlib.Path(build)]
     dirs.append(_REPO / "build" / "python")
+    # An installed package (cmake --install) carries its module beside itself.
+    dirs.append(pathlib.Path(__file__).resolve().parent)
     return dirs
 
 

@@ -294,6 +294,30 @@ class Quantity:
     how: str  # how ours is computed
     scale: float = 1.0  # display factor (e.g. 100 for %)
     unit: str = ""  # display unit
+    band: tuple = None  # (lo, hi) in display units: our reading of the paper's value
+
+    def unit_text(self):
+        return self.unit if self.unit in ("", "°") else f" {self.unit}"
+
+
+# Our reading of the paper's "≈ x" as a band (display units), quantity by quantity: ±0.01 on a
+# solid fraction, ±0.1 on Z, ±2 d on the thickness, ±1.5° on the angles, ±2 points on ν_c, ±0.1
+# on a, ±5° on Ψ, ±0.02 on Λ, half to twice the value for the residual ratio, rates, strains and
+# I (stated to an order of magnitude); Z's variation below 1 %.
+BANDS = {
+    "initial solid fraction C": (0.775, 0.795),
+    "initial coordination number Z": (3.36, 3.56),
+    "pile thickness": (33.0, 37.0),
+    "repose angle θ_r": (13.5, 16.5),
+    "avalanche angle θ_a": (19.5, 22.5),
+    "maximal density of critical contacts ν_c": (6.0, 10.0),
+    "a in σ_T/σ_N ≈ a tanθ (first loading)": (0.7, 0.9),
+    "Ψ at large inclination θ > 0": (-50.0, -40.0),
+    "Ψ at large inclination θ < 0": (40.0, 50.0),
+    "fabric anisotropy Λ, small cycles": (0.03, 0.07),
+    "fabric anisotropy Λ, maximum in large cycles": (0.08, 0.14),
+    "maximal inertial number I_max": (5e-6, 2e-5),
+}
 
 
 def _cycle_rows():
@@ -359,6 +383,24 @@ QUANTITIES = [
              "P = ρ C g H/2, max slide-averaged E_k on the first loading for θ in "
              "[θ_r, θ_a − 1°]"),
 ]
+
+
+def _cycle_bands():
+    bands = {}
+    for rev in CYCLE_PROTOCOLS.values():
+        tag = f"θ_rev = {rev:g}°"
+        rate = {10.0: -2e-5, 18.0: -7e-5}[rev]
+        bands[f"residual stress ratio (σ_T/σ_N)_res / typical, {tag}"] = (2.5, 10.0)
+        bands[f"densification −ε_V after the cycles, {tag}"] = (5e-4, 2e-3)
+        bands[f"solid fraction C after the cycles, {tag}"] = (0.78, 0.80)
+        bands[f"compaction rate dε_V/dt, {tag}"] = (2 * rate, 0.5 * rate)
+        bands[f"variation of Z, {tag}"] = (0.0, 1.0)
+    return bands
+
+
+BANDS.update(_cycle_bands())
+for _q in QUANTITIES:
+    _q.band = BANDS.get(_q.label)
 
 
 @dataclass

@@ -1,8 +1,10 @@
 """The ensemble report: `python3 -m unjam.report ENSEMBLE_DIR`.
 
 Aggregates the ensemble (aggregate/<protocol>.csv, aggregate/ensemble.h5), draws Figs. 2–15
-(figures/figNN.png and .pdf) and writes report.html (the table of the paper's numbers beside
-ours, then the figures) and report.csv (the same table), all under ENSEMBLE_DIR.
+(figures/figNN.png and .pdf) and writes report.html (the conditions of the ensemble, the table
+of the paper's numbers beside ours with a note on each row outside the paper's band, then the
+figures) and report.csv (the same table), all under ENSEMBLE_DIR. It prints the conditions and
+the flagged rows, and refuses a directory that is not an ensemble (no ensemble.json).
 """
 
 import argparse
@@ -12,7 +14,7 @@ import math
 import os
 import sys
 
-from . import aggregate, figures, io, paper
+from . import aggregate, conditions, figures, io, paper
 
 CAPTIONS = {
     2: "Surface slope θ(t) for θ_rev = 10° (gray) and 18° (black); bands: θ_r and θ_a, mean ± "
@@ -33,11 +35,12 @@ CAPTIONS = {
     15: "Fabric direction of the weak network Φ^w.",
 }
 TABLE_HEADER = ["quantity", "paper", "ours", "value", "spread", "unit", "piles", "source",
-                "how"]
+                "how", "note"]
 
 
-def table_rows(rows):
-    """The table as lists of strings, in TABLE_HEADER order."""
+def table_rows(rows, notes=None):
+    """The table as lists of strings, in TABLE_HEADER order; `notes`: {label: note}."""
+    notes = notes or {}
     table = []
     for row in rows:
         q, m = row.quantity, row.measurement
@@ -47,7 +50,7 @@ def table_rows(rows):
             spread = f"{m.spread * q.scale:.3g}" if math.isfinite(m.spread) else ""
             piles, source = str(m.n), m.source
         table.append([q.label, q.paper, paper.format_ours(row), value, spread, q.unit, piles,
-                      source, q.how])
+                      source, q.how, notes.get(q.label, "")])
     return table
 
 
@@ -94,15 +97,29 @@ STYLE = ("body{font-family:sans-serif;max-width:1100px;margin:auto}"
          "figure{margin:2em 0}")
 
 
-def write_html(path, ensemble, curves, table, png_paths):
+def conditions_text(cond, notes):
+    """The report's first screen: the conditions, then the rows outside the paper's band."""
+    lines = ["Conditions of the ensemble"] + ["  " + line for line in cond.lines()]
+    lines.append("")
+    if notes:
+        lines.append(f"{len(notes)} rows outside the paper's band (our reading of its values):")
+        lines += [f"  {label}: {note}" for label, note in notes.items()]
+    else:
+        lines.append("Every row with a value lies within the paper's band.")
+    return "\n".join(lines)
+
+
+def write_html(path, ensemble, curves, table, png_paths, cond=None, notes=None):
     directory = os.path.dirname(os.path.abspath(path))
-    columns = [0, 1, 2, 6, 7, 8]  # quantity, paper, ours, piles, source, how
+    columns = [0, 1, 2, 6, 7, 8, 9]  # quantity, paper, ours, piles, source, how, note
     rows = [[row[j] for j in columns] for row in table]
     page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>unjam report</title>"
             f"<style>{STYLE}</style></head><body>"
             f"<h1>Ensemble report: {html.escape(os.path.abspath(ensemble.dir))}</h1>"
             "<p>Deboeuf et al., Phys. Rev. E 72, 051305 (2005): the paper's numbers beside "
             "ours (mean ± ensemble spread).</p>"
+            "<h2>Conditions</h2><pre>" + html.escape(conditions_text(cond, notes or {})
+                                                      if cond else "unknown") + "</pre>"
             "<h2>Runs</h2>" + _runs_section(ensemble, curves) +
             "<h2>Numbers</h2>" + _html_table([TABLE_HEADER[j] for j in columns], rows) +
             "<h2>Figures</h2>" + _figures_section(png_paths, directory) + "</body></html>")
@@ -111,16 +128,22 @@ def write_html(path, ensemble, curves, table, png_paths):
 
 
 def build_report(directory, include_running=False, width=aggregate.SLIDE_WINDOW):
-    """Aggregate, draw and tabulate an ensemble directory; returns the report.html path."""
+    """Aggregate, draw and tabulate an ensemble directory; returns the report.html path.
+    Raises conditions.NotAnEnsemble for a directory without ensemble.json."""
+    cond = conditions.read_conditions(directory)
     ensemble = io.load_ensemble(directory, include_running=include_running)
     curves, angles = aggregate.aggregate_ensemble(ensemble, width)
     aggregate.write_aggregates(directory, curves, angles)
     ctx = paper.Context(ensemble, curves, angles)
     png_paths = figures.draw_all(ctx, os.path.join(directory, "figures"))
-    table = table_rows(paper.evaluate(ctx))
+    rows = paper.evaluate(ctx)
+    notes = conditions.flag_rows(rows, cond)
+    table = table_rows(rows, notes)
     write_table_csv(table, os.path.join(directory, "report.csv"))
     html_path = os.path.join(directory, "report.html")
-    write_html(html_path, ensemble, curves, table, png_paths)
+    write_html(html_path, ensemble, curves, table, png_paths, cond, notes)
+    with open(os.path.join(directory, "conditions.txt"), "w") as handle:
+        handle.write(conditions_text(cond, notes) + "\n")
     return html_path
 
 
@@ -134,7 +157,13 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if not os.path.isdir(args.ensemble_dir):
         parser.error(f"{args.ensemble_dir} is not a directory")
+    try:
+        conditions.read_conditions(args.ensemble_dir)
+    except conditions.NotAnEnsemble as why:
+        parser.error(str(why))
     path = build_report(args.ensemble_dir, args.include_running, args.window)
+    with open(os.path.join(args.ensemble_dir, "conditions.txt")) as handle:
+        print(handle.read(), file=sys.stderr, end="")
     print(path)
     return 0
 

@@ -1,5 +1,7 @@
 #include "config_check.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -50,6 +52,21 @@ class RangeChecker {
     for (const std::string& value : values)
       if (choice_name(choices, value) == "?")
         issues_.push_back({prefix_ + std::string(key), unknown_name_reason(choices, value)});
+  }
+
+  void names(std::string_view, std::vector<std::string>&, std::string_view) {
+    // checked with the [[protocol]] names they may refer to: check_protocol_names
+  }
+
+  void custom_protocols(std::string_view key, std::vector<CustomProtocol>& protocols,
+                        std::string_view) {
+    for (std::size_t i = 0; i < protocols.size(); ++i) {
+      const std::string path = prefix_ + std::string(key) + "[" + std::to_string(i) + "]";
+      if (protocols[i].segments.empty())
+        issues_.push_back({path + ".segments", "missing or empty: give at least one segment"});
+      RangeChecker segments(issues_, path + ".");
+      segments.segments("segments", protocols[i].segments, "");
+    }
   }
 
   void segments(std::string_view key, std::vector<Segment>& segments, std::string_view) {
@@ -138,11 +155,66 @@ std::vector<ConfigIssue> config_issues(const RunConfig& config) {
   return issues;
 }
 
+namespace {
+
+bool valid_run_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (char ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_' && ch != '-')
+      return false;
+  return name != "." && name != "..";
+}
+
+// A name of a family at a wrong angle or count is told the forms; a misspelt one the nearest.
+std::string protocol_reason(const std::string& name, std::span<const std::string_view> known) {
+  const std::string forms(protocol_name_forms());
+  for (std::string_view family : {"cycle", "relax", "large_cycle"})
+    if (name.starts_with(family))
+      return "expected " + forms + " with angles in (0, 90) deg and counts >= 1";
+  if (nearest_name(name, known)) return suggestion(name, known);
+  return "expected " + forms + " or a [[protocol]] name";
+}
+
+// Each [[protocol]] has a new name a directory can have; each entry of `protocols` is a named
+// protocol or one of them, once; the list is not empty.
+void check_protocol_names(const EnsembleSpec& spec, std::vector<ConfigIssue>& issues) {
+  std::vector<std::string_view> known;  // for "did you mean"
+  for (const StandardProtocol& p : standard_protocols()) known.push_back(p.name);
+  for (std::size_t i = 0; i < spec.custom.size(); ++i) {
+    const std::string& name = spec.custom[i].name;
+    const std::string path = "protocol[" + std::to_string(i) + "]";
+    if (!valid_run_name(name))
+      issues.push_back({path + ".name", "missing or not a name: letters, digits, '.', '_', '-'"});
+    else if (parse_protocol_name(name) || name == "deposit")
+      issues.push_back({path + ".name", "'" + name + "' is a protocol's name already"});
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.custom[j].name == name)
+        issues.push_back({path + ".name", "'" + name + "' is defined twice"});
+    known.push_back(name);
+  }
+  if (spec.protocols.empty())
+    issues.push_back({"protocols", "is empty: name at least one protocol (absent = the paper's)"});
+  for (std::size_t i = 0; i < spec.protocols.size(); ++i) {
+    const std::string& name = spec.protocols[i];
+    const std::string path = "protocols[" + std::to_string(i) + "]";
+    const bool custom = std::any_of(spec.custom.begin(), spec.custom.end(),
+                                    [&](const CustomProtocol& c) { return c.name == name; });
+    if (!custom && !parse_protocol_name(name))
+      issues.push_back({path, "unknown protocol '" + name + "'; " + protocol_reason(name, known)});
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.protocols[j] == name)
+        issues.push_back({path, "'" + name + "' is named twice (one directory per protocol)"});
+  }
+}
+
+}  // namespace
+
 std::vector<ConfigIssue> ensemble_issues(const EnsembleSpec& spec) {
   std::vector<ConfigIssue> issues;
   EnsembleSpec copy = spec;  // the schema visits mutable members; nothing is changed
   RangeChecker checker(issues, "");
   visit_ensemble_fields(copy, checker);
+  check_protocol_names(spec, issues);
   return issues;
 }
 

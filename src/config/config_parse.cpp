@@ -154,6 +154,47 @@ class TomlReader {
     value = std::move(names);
   }
 
+  void names(std::string_view key, std::vector<std::string>& value, std::string_view) {
+    const toml::node* node = find(key);
+    if (!node) return;
+    const std::string path = prefix_ + std::string(key);
+    const toml::array* array = node->as_array();
+    if (!array) return wrong_type(*node, path, "an array of strings");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string element_path = path + "[" + std::to_string(i) + "]";
+      state_.lines[element_path] = line_of(element);
+      const auto* text = element.as_string();
+      if (!text) return wrong_type(element, element_path, "a string");
+      names.push_back(text->get());
+    }
+    value = std::move(names);
+  }
+
+  // [[protocol]] tables of the ensemble file: a name and segments each.
+  void custom_protocols(std::string_view key, std::vector<CustomProtocol>& value,
+                        std::string_view) {
+    const toml::node* node = find(key);
+    if (!node) return;
+    const std::string path = prefix_ + std::string(key);
+    const toml::array* array = node->as_array();
+    if (!array) return wrong_type(*node, path, "an array of tables ([[protocol]])");
+    std::vector<CustomProtocol> protocols;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string element_path = path + "[" + std::to_string(i) + "]";
+      if (!element.is_table()) return wrong_type(element, element_path, "a table");
+      state_.lines[element_path] = line_of(element);
+      TomlReader reader(*element.as_table(), element_path + ".", state_);
+      CustomProtocol& p = protocols.emplace_back();
+      reader.field("name", p.name, any, "");
+      reader.segments("segments", p.segments, "");
+      reader.report_unknown_keys();
+    }
+    value = std::move(protocols);
+  }
+
   void segments(std::string_view key, std::vector<Segment>& value, std::string_view) {
     const toml::node* node = find(key);
     if (!node) return;
@@ -379,7 +420,6 @@ EnsembleSpec parse_ensemble_spec(std::string_view toml_text, std::string_view fi
   reader.report_unknown_keys();
   if (!state.problems.empty()) throw_first(state.problems, file_name);
   throw_broken(ensemble_issues(spec), state.lines, file_name);
-  if (spec.protocols.empty()) spec.protocols = standard_protocol_names();
   return spec;
 }
 

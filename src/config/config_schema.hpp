@@ -9,8 +9,9 @@
 //   comment); template <class T, class E> void choice(std::string_view key, T& value, const
 //   Choices<E>&, std::string_view comment); void segments(std::string_view key,
 //   std::vector<Segment>& value, std::string_view comment);
-// and, for the ensemble file, template <class E> void choices(std::string_view key,
-//   std::vector<std::string>& value, const Choices<E>&, std::string_view comment).
+// and, for the ensemble file, void names(std::string_view key, std::vector<std::string>& value,
+//   std::string_view comment) (an array of strings, checked as protocol names) and
+//   void custom_protocols(std::string_view key, std::vector<CustomProtocol>&, comment).
 // with T one of bool, int, std::int64_t, std::uint64_t, double, std::string, std::vector<double>.
 #pragma once
 
@@ -251,8 +252,11 @@ void visit_ensemble_fields(EnsembleSpec& e, V& v) {
   v.field("piles", e.piles, at_least_one, "K, number of piles");
   v.field("master_seed", e.master_seed, non_negative,
           "pile k is deposited with seed mix_seed(master_seed, k)");
-  v.choices("protocols", e.protocols, standard_protocol_choices(),
-            "the paper's protocols run on every pile; absent or [] = all");
+  v.names("protocols", e.protocols,
+          "the protocols run on every pile: tilt, cycle<deg>[x<cycles>], relax<deg>[h<steps>], "
+          "large_cycle[<deg>] or a [[protocol]] name; absent = the paper's");
+  v.custom_protocols("protocol", e.custom,
+                     "[[protocol]] tables: name = \"...\", segments = [{kind = ...}, ...]");
 }
 
 }  // namespace unjam

@@ -10,6 +10,7 @@
 #include "atomic_file.hpp"
 #include "child_process.hpp"
 #include "ensemble_plan.hpp"
+#include "ensemble_progress.hpp"
 #include "interrupt.hpp"
 #include "run.hpp"
 
@@ -32,16 +33,25 @@ RunStatus run_child(const std::filesystem::path& program, const std::filesystem:
 // One run of a chain: skipped when complete, created when new, then executed (or resumed).
 // Returns false when it was interrupted, which ends the chain.
 bool execute_member(const EnsembleRun& run, const std::filesystem::path& root,
-                    const EnsembleOptions& o, EnsembleOutcome& outcome, std::mutex& mutex) {
+                    const EnsembleOptions& o, EnsembleOutcome& outcome, std::mutex& mutex,
+                    EnsembleProgress& progress) {
   const std::filesystem::path dir = root / run.dir;
   if (run_is_complete(dir)) {
+    progress.skipped(run.name);
     std::lock_guard lock(mutex);
     ++outcome.skipped;
     return true;
   }
-  if (!std::filesystem::exists(dir / "config.toml")) create_run(run.config, dir, {true, o.quiet});
-  const RunStatus status =
-      o.jobs > 1 ? run_child(o.program, dir) : execute_run(dir, {false, o.quiet}).status;
+  progress.started(run.name, dir);
+  RunStatus status = RunStatus::interrupted;
+  try {
+    if (!std::filesystem::exists(dir / "config.toml")) create_run(run.config, dir, {true, o.quiet});
+    status = o.jobs > 1 ? run_child(o.program, dir) : execute_run(dir, {false, o.quiet}).status;
+  } catch (...) {
+    progress.ended(run.name, "failed");
+    throw;
+  }
+  progress.ended(run.name, status == RunStatus::interrupted ? "interrupted" : "complete");
   std::lock_guard lock(mutex);
   if (status == RunStatus::interrupted)
     outcome.interrupted = true;
@@ -71,6 +81,11 @@ EnsembleOutcome run_ensemble(const EnsembleSpec& spec, const std::filesystem::pa
                              const EnsembleOptions& o) {
   const auto chains = plan_ensemble(spec, ensemble_base_config(spec));
   const std::vector<std::size_t> mine = chains_of_rank(chains.size(), o.rank, o.ranks);
+  std::size_t runs = 0;
+  for (std::size_t k : mine) runs += chains[k].size();
+  const std::string log_name = o.rank == 0 ? "log.txt" : fmt::format("log-rank{}.txt", o.rank);
+  EnsembleProgress progress(dir / log_name, static_cast<int>(runs),
+                            ensemble_base_config(spec).output.progress_seconds, !o.progress);
   EnsembleOutcome outcome;
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
@@ -79,7 +94,8 @@ EnsembleOutcome run_ensemble(const EnsembleSpec& spec, const std::filesystem::pa
     for (std::size_t i; (i = next++) < mine.size();) {
       try {
         for (const EnsembleRun& run : chains[mine[i]])
-          if (interrupt_requested() || !execute_member(run, dir, o, outcome, mutex)) break;
+          if (interrupt_requested() || !execute_member(run, dir, o, outcome, mutex, progress))
+            break;
       } catch (const std::exception& e) {
         std::lock_guard lock(mutex);
         ++outcome.failed;

@@ -17,8 +17,9 @@ struct EnsembleOptions {
   int rank = 0;   // this MPI rank ...
   int ranks = 1;  // ... of this many: rank r runs the chains of piles k ≡ r (mod ranks)
   bool force = false;
-  bool quiet = true;
+  bool quiet = true;              // the runs print nothing on stderr
   std::filesystem::path program;  // the unjam executable, for child processes
+  bool progress = true;  // the ensemble's progress on stderr (DIR/log.txt has it regardless)
 };
 
 struct EnsembleOutcome {

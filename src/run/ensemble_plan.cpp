@@ -20,14 +20,13 @@ EnsembleRun deposit_run(const EnsembleSpec& spec, const RunConfig& base, int k) 
   return run;
 }
 
-EnsembleRun protocol_run(const EnsembleRun& deposit, const StandardProtocol& protocol,
-                         const RunConfig& base) {
-  const std::string name(protocol.name);
+EnsembleRun protocol_run(const EnsembleSpec& spec, const EnsembleRun& deposit,
+                         const std::string& name, const RunConfig& base) {
   const std::string pile = fmt::format("pile{:03d}", deposit.pile);
   EnsembleRun run{name + "_" + pile, deposit.pile, name,
                   std::filesystem::path("runs") / name / pile, deposit.config};
   run.config.name = run.name;
-  run.config.protocol = standard_protocol_settings(protocol, base.protocol);
+  run.config.protocol = ensemble_protocol_settings(spec, name, base.protocol);
   // Relative to the run directory, so an ensemble directory can be moved whole.
   run.config.pile_file = (std::filesystem::path("../../..") / deposit.dir / "pile.h5").string();
   return run;
@@ -41,7 +40,7 @@ std::vector<std::vector<EnsembleRun>> plan_ensemble(const EnsembleSpec& spec,
   for (int k = 0; k < spec.piles; ++k) {
     std::vector<EnsembleRun> chain{deposit_run(spec, base, k)};
     for (const std::string& name : spec.protocols)
-      chain.push_back(protocol_run(chain.front(), *find_standard_protocol(name), base));
+      chain.push_back(protocol_run(spec, chain.front(), name, base));
     chains.push_back(std::move(chain));
   }
   return chains;

@@ -1,28 +1,29 @@
 #include "run.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "atomic_file.hpp"
 #include "pile_start.hpp"
 #include "run_files.hpp"
 #include "run_loop.hpp"
+#include "terminal_line.hpp"
 
 namespace unjam {
 namespace {
 
 // One logger per run (not the global registry), so runs in threads of one process keep apart.
 std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
-  std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(paths.log().string()));
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(paths.log().string());
+  file->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
+  std::vector<spdlog::sink_ptr> sinks{file};
   if (!quiet) {
-    auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    auto console = status_aware_stderr_sink();  // warnings on their own line, not the status's
+    console->set_pattern("%l: %v");
     console->set_level(spdlog::level::warn);
     sinks.push_back(console);
   }
   auto log = std::make_shared<spdlog::logger>(paths.dir.string(), sinks.begin(), sinks.end());
-  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   log->flush_on(spdlog::level::info);
   return log;
 }

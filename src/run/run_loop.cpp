@@ -9,6 +9,7 @@
 #include "interrupt.hpp"
 #include "pile_start.hpp"
 #include "progress.hpp"
+#include "run_events.hpp"
 #include "run_files.hpp"
 #include "series_columns.hpp"
 #include "snapshot_hdf5.hpp"
@@ -176,7 +177,22 @@ void RunLoop::write_checkpoint() {
   timing_->sync();
   state_.series_bytes = series_->byte_length();
   state_.timing_bytes = timing_->byte_length();
-  save_checkpoint(paths_.checkpoints(), world_, encode_run_state(state_));
+  const SavedCheckpoint saved =
+      save_checkpoint(paths_.checkpoints(), world_, encode_run_state(state_));
+  log_->info("checkpoint at step {} (θg {:.4f}°): generation {}", world_.step, world_.tilt_deg,
+             saved.generation);
+}
+
+// The first ten unconverged steps are logged one by one, then every hundredth, so a run that
+// fails to converge near its avalanche does not fill its log.
+void RunLoop::log_unconverged(const StepStats& st) {
+  const std::int64_t n = ++state_.unconverged_steps;
+  if (n > 10 && n % 100 != 0) return;
+  log_->warn("step {}: solver not converged after {} sweeps (QuadDV {:.3g}){}", world_.step,
+             st.solve.sweeps, st.solve.norms.quad_dv,
+             n == 10  ? "; from now on every 100th is logged"
+             : n > 10 ? fmt::format(" ({} unconverged steps so far)", n)
+                      : "");
 }
 
 std::int64_t RunLoop::expected_steps() const {
@@ -196,7 +212,8 @@ RunOutcome RunLoop::run() {
   RunOutcome outcome;
   ProgressReporter progress(
       config_.name, expected_steps(), config_.output.progress_seconds,
-      [this](const std::string& line) { log_->info("{}", line); }, options_.quiet);
+      [this](const std::string& line) { log_->info("progress {}", line); }, options_.quiet);
+  RunEvents events(config_, log_);
   double last_checkpoint = wall_seconds();
   while (true) {
     if (interrupt_requested()) {
@@ -206,14 +223,17 @@ RunOutcome RunLoop::run() {
       outcome.status = RunStatus::interrupted;
       break;
     }
-    if (!protocol_.prepare_step(world_)) break;
+    const ProtocolMarks before = protocol_marks(protocol_.state());
+    const bool more = protocol_.prepare_step(world_);
+    events.before_step(before, protocol_, world_);
+    if (!more) break;
     take_reference_if_due();
+    const ProtocolMarks prepared = protocol_marks(protocol_.state());
     const StepStats st = stepper_.step(world_, step_);
     protocol_.after_step(world_);
+    events.after_step(prepared, protocol_, world_);
     state_.max_overlap = std::max(state_.max_overlap, st.max_overlap);
-    if (!st.solve.converged && ++state_.unconverged_steps <= 10)
-      log_->warn("step {}: solver not converged after {} sweeps (QuadDV {:.3g})", world_.step,
-                 st.solve.sweeps, st.solve.norms.quad_dv);
+    if (!st.solve.converged) log_unconverged(st);
     if (world_.step % config_.output.sample_every == 0) {
       write_sample(&st);
       write_timing(&st);

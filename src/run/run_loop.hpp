@@ -38,6 +38,7 @@ class RunLoop {
   void write_snapshot(const std::string& stem);
   void write_checkpoint();
   void finish(RunOutcome& outcome);
+  void log_unconverged(const StepStats& st);
   std::int64_t expected_steps() const;
 
   RunConfig config_;

@@ -1,0 +1,191 @@
+"""What an ensemble ran, and why a number of ours may lie outside the paper's.
+
+`read_conditions(directory)` gathers the conditions of an ensemble from its files: the program
+revision (provenance.json), N, L, μ, the tilt rate, h and the solver tolerance (config.toml of
+its runs), the number of piles (ensemble.json) and the wall time (timing.csv). `flag_rows`
+compares each row of the report with the paper's band and, for a row outside it, names the
+conditions that differ from the paper's and are known to move that quantity.
+
+The paper (Deboeuf et al., PRE 72, 051305, 2005) states most numbers as "≈ x" with no spread;
+the band of each quantity (paper.Quantity.band) is our reading of it, written beside it.
+"""
+
+import json
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field
+
+# The paper's conditions (SPEC §2–§5, presets/paper.toml).
+PAPER = {"disks": 4000, "box_length": 120.0, "mu": 0.5, "rate": 0.001, "h": 2e-4,
+         "tol": 1.666e-4, "piles": 50}
+
+
+class NotAnEnsemble(Exception):
+    """The directory is not an ensemble (no ensemble.json)."""
+
+
+@dataclass
+class Conditions:
+    directory: str
+    revision: str = "unknown"  # git revision of the program that made the runs
+    version: str = "unknown"
+    base: str = "unknown"  # the ensemble's base preset or file
+    disks: int = None  # N
+    box_length: float = None  # L [d̄]
+    mu: float = None  # μ grain–grain [-]
+    rate: float = None  # tilt rate [°/step]
+    h: float = None  # time step [s]
+    tol: float = None  # solver tolerance [-]
+    piles: int = 0  # deposited piles listed
+    runs: int = 0  # runs listed
+    complete: int = 0  # runs complete
+    wall_seconds: float = 0.0  # summed over the runs' timing.csv [s]
+    protocols: list = field(default_factory=list)
+
+    def lines(self):
+        """The conditions as 'name  value (paper: x)' lines."""
+        def vs(value, key, fmt="{}"):
+            if value is None:
+                return "unknown"
+            text = fmt.format(value)
+            return text if value == PAPER[key] else f"{text} (paper: {fmt.format(PAPER[key])})"
+        hours = self.wall_seconds / 3600
+        return [
+            f"ensemble     {self.directory}",
+            f"revision     {self.revision} (unjam {self.version})",
+            f"base         {self.base}",
+            f"protocols    {' '.join(self.protocols)}",
+            f"N            {vs(self.disks, 'disks')} disks",
+            f"L            {vs(self.box_length, 'box_length', '{:g}')} mean diameters",
+            f"μ            {vs(self.mu, 'mu', '{:g}')}",
+            f"rate         {vs(self.rate, 'rate', '{:g}')} °/step",
+            f"h            {vs(self.h, 'h', '{:g}')} s",
+            f"tol          {vs(self.tol, 'tol', '{:g}')}",
+            f"piles        {vs(self.piles, 'piles')}",
+            f"runs         {self.complete} of {self.runs} complete",
+            f"wall time    {hours:.2f} h summed over the runs",
+        ]
+
+
+def _toml(path):
+    try:
+        with open(path, "rb") as handle:
+            return tomllib.load(handle)
+    except (OSError, tomllib.TOMLDecodeError):
+        return {}
+
+
+def _json(path):
+    try:
+        with open(path) as handle:
+            return json.load(handle)
+    except (OSError, ValueError):
+        return {}
+
+
+def _last_wall_seconds(path):
+    """wall_seconds of the last row of a timing.csv [s]; 0 when absent."""
+    try:
+        with open(path, "rb") as handle:
+            header = handle.readline().decode().strip().split(",")
+            handle.seek(0, os.SEEK_END)
+            size = handle.tell()
+            handle.seek(max(0, size - 4096))
+            last = handle.read().decode(errors="replace").strip().splitlines()[-1]
+        if "wall_seconds" not in header or last.startswith("step"):
+            return 0.0
+        return float(last.split(",")[header.index("wall_seconds")])
+    except (OSError, ValueError, IndexError):
+        return 0.0
+
+
+def read_conditions(directory):
+    """Conditions of the ensemble in `directory`; raises NotAnEnsemble without ensemble.json."""
+    listing = os.path.join(directory, "ensemble.json")
+    if not os.path.isfile(listing):
+        raise NotAnEnsemble(f"{directory} is not an ensemble directory (no ensemble.json); "
+                            "make one with `unjam ensemble FILE` or `unjam reproduce`")
+    entries = _json(listing).get("runs", [])
+    spec = _toml(os.path.join(directory, "ensemble.toml"))
+    c = Conditions(directory=os.path.abspath(directory), base=str(spec.get("base", "unknown")))
+    c.runs = len(entries)
+    c.piles = len({e.get("pile") for e in entries})
+    c.protocols = list(spec.get("protocols", sorted({e.get("protocol", "") for e in entries
+                                                      if e.get("protocol") != "deposit"})))
+    for e in entries:
+        run = os.path.join(directory, e.get("dir", ""))
+        if _json(os.path.join(run, "summary.json")).get("status") == "complete":
+            c.complete += 1
+        c.wall_seconds += _last_wall_seconds(os.path.join(run, "timing.csv"))
+        if c.revision == "unknown":
+            provenance = _json(os.path.join(run, "provenance.json"))
+            c.revision = provenance.get("git_revision", "unknown")
+            c.version = provenance.get("version", "unknown")
+        if e.get("protocol") != "deposit" and c.rate is None:
+            config = _toml(os.path.join(run, "config.toml"))
+            pile, contact = config.get("pile", {}), config.get("contact", {})
+            c.disks, c.box_length = pile.get("disks"), pile.get("box_length")
+            c.mu = contact.get("mu_grain")
+            c.rate = config.get("protocol", {}).get("rate")
+            c.h = config.get("time", {}).get("h")
+            c.tol = config.get("solver", {}).get("tol")
+    return c
+
+
+# Conditions known to move a quantity: (test on the conditions, words of the quantities it
+# moves, the reason as a function of the conditions).
+def _ratio(value, paper):
+    return value / paper if value else math.nan
+
+
+KNOWN_EFFECTS = [
+    (lambda c: c.rate is not None and c.rate > PAPER["rate"],
+     ("ν_c", "θ_a", "θ_r", "I_max", "compaction rate", "densification", "Λ", "residual"),
+     lambda c: f"tilt rate {c.rate:g}°/step, {_ratio(c.rate, PAPER['rate']):g}× the paper's "
+               f"{PAPER['rate']:g} (the quick preset's): the pile has that much less time to "
+               "relax per degree, so more contacts sit at the Coulomb limit, the avalanche "
+               "comes later and compaction per second is faster"),
+    (lambda c: c.disks is not None and c.disks < PAPER["disks"],
+     ("thickness", "θ_a", "θ_r", "variation of Z", "solid fraction", "ν_c"),
+     lambda c: f"N = {c.disks} disks in L = {c.box_length:g} d (paper: 4000 in 120 d): a "
+               "thinner pile, with more of it near the walls and the floor"),
+    (lambda c: c.mu is not None and c.mu != PAPER["mu"],
+     ("θ_a", "θ_r", "ν_c", "Z", "solid fraction", "C", "a in", "Λ"),
+     lambda c: f"μ = {c.mu:g} (paper: 0.5): friction sets the angles, the packing and the "
+               "fraction of sliding contacts"),
+]
+
+
+def known_reasons(label, conditions):
+    """The reasons, from KNOWN_EFFECTS, that the conditions may move the quantity `label`."""
+    reasons = []
+    for applies, words, reason in KNOWN_EFFECTS:
+        if applies(conditions) and any(w in label for w in words):
+            reasons.append(reason(conditions))
+    return reasons
+
+
+def outside_band(value, spread, band):
+    """True when value ± spread (display units) does not meet the band [lo, hi]."""
+    if band is None or value is None or not math.isfinite(value):
+        return False
+    s = spread if spread is not None and math.isfinite(spread) else 0.0
+    lo, hi = band
+    return value + s < lo or value - s > hi
+
+
+def flag_rows(rows, conditions):
+    """{label: note} for each paper.Row outside the paper's band: the band and the reasons."""
+    notes = {}
+    for row in rows:
+        q, m = row.quantity, row.measurement
+        if m is None or q.band is None:
+            continue
+        if not outside_band(m.value * q.scale, m.spread * q.scale, q.band):
+            continue
+        reasons = known_reasons(q.label, conditions)
+        lo, hi = q.band
+        why = "; ".join(reasons) if reasons else "no known reason in these conditions"
+        notes[q.label] = f"outside the paper's band [{lo:g}, {hi:g}]{q.unit_text()}: {why}"
+    return notes

@@ -1,0 +1,125 @@
+"""The report's conditions of an ensemble and its flags on rows outside the paper's band, on a
+small ensemble directory written here by hand (the numbers in the checks are the ones written)."""
+
+import contextlib
+import io
+import json
+import math
+import os
+import tempfile
+import unittest
+
+from unjam import conditions, paper, report
+
+QUICK_CONFIG = """name = "tilt_pile000"
+[pile]
+disks = 1000
+box_length = 60.0
+[contact]
+mu_grain = 0.5
+[time]
+h = 0.0002
+[solver]
+tol = 0.0001666
+[protocol]
+preset = "tilt"
+rate = 0.01
+"""
+
+
+def write_ensemble(root, piles=2, seconds=(1800.0, 900.0)):
+    """ensemble.json and .toml, and per pile a deposit and a tilt run with a config, a
+    provenance and a timing.csv whose last wall_seconds is seconds[kind]."""
+    entries = []
+    for k in range(piles):
+        for protocol, wall in zip(("deposit", "tilt"), seconds):
+            rel = f"{protocol}/pile{k:03d}"
+            run = os.path.join(root, rel)
+            os.makedirs(run)
+            with open(os.path.join(run, "config.toml"), "w") as f:
+                f.write(QUICK_CONFIG)
+            with open(os.path.join(run, "provenance.json"), "w") as f:
+                json.dump({"git_revision": "0123abcd", "version": "9.9"}, f)
+            with open(os.path.join(run, "summary.json"), "w") as f:
+                json.dump({"status": "complete" if k == 0 else "running"}, f)
+            with open(os.path.join(run, "timing.csv"), "w") as f:
+                f.write(f"step,wall_seconds,step_ms\n10,1.5,0.1\n20,{wall},0.1\n")
+            entries.append({"name": f"{protocol}_pile{k:03d}", "pile": k, "protocol": protocol,
+                            "dir": rel})
+    with open(os.path.join(root, "ensemble.json"), "w") as f:
+        json.dump({"runs": entries}, f)
+    with open(os.path.join(root, "ensemble.toml"), "w") as f:
+        f.write('base = "quick"\npiles = 2\nmaster_seed = 0\nprotocols = ["tilt"]\n')
+
+
+def quantity(label):
+    return next(q for q in paper.QUANTITIES if q.label == label)
+
+
+def row(label, value, spread):
+    return paper.Row(quantity(label), paper.Measurement(value, spread, 8, "tilt"))
+
+
+class Conditions(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        write_ensemble(self.tmp.name)
+        self.c = conditions.read_conditions(self.tmp.name)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_values_from_the_files(self):
+        c = self.c
+        self.assertEqual((c.disks, c.box_length, c.mu, c.rate, c.h, c.tol),
+                         (1000, 60.0, 0.5, 0.01, 0.0002, 0.0001666))
+        self.assertEqual((c.revision, c.version, c.base), ("0123abcd", "9.9", "quick"))
+        self.assertEqual((c.piles, c.runs, c.complete), (2, 4, 2))
+        self.assertEqual(c.wall_seconds, 2 * (1800.0 + 900.0))  # the last rows, summed
+        self.assertEqual(c.protocols, ["tilt"])
+
+    def test_lines_name_what_differs_from_the_paper(self):
+        text = "\n".join(self.c.lines())
+        self.assertIn("N            1000 (paper: 4000) disks", text)
+        self.assertIn("rate         0.01 (paper: 0.001) °/step", text)
+        self.assertIn("μ            0.5\n", text)  # the paper's: no remark
+        self.assertIn("wall time    1.50 h", text)  # 5400 s
+
+    def test_flags_with_the_known_reason(self):
+        rows = [row("avalanche angle θ_a", 25.0, 1.0),  # 24 > 22.5: outside
+                row("repose angle θ_r", 17.0, 0.6),  # 16.4 <= 16.5: touches the band
+                row("maximal density of critical contacts ν_c", 0.20, 0.02),  # 18 % > 10 %
+                row("a in σ_T/σ_N ≈ a tanθ (first loading)", 0.5, math.nan)]  # < 0.7
+        notes = conditions.flag_rows(rows, self.c)
+        self.assertEqual(sorted(notes), sorted(["avalanche angle θ_a",
+                                                "maximal density of critical contacts ν_c",
+                                                "a in σ_T/σ_N ≈ a tanθ (first loading)"]))
+        self.assertIn("[19.5, 22.5]°", notes["avalanche angle θ_a"])
+        self.assertIn("10× the paper's 0.001", notes["avalanche angle θ_a"])
+        self.assertIn("N = 1000 disks in L = 60 d", notes["avalanche angle θ_a"])
+        self.assertIn("[6, 10] %", notes["maximal density of critical contacts ν_c"])
+        self.assertIn("tilt rate 0.01°/step", notes["maximal density of critical contacts ν_c"])
+        # neither the rate nor N is known to move a: said so
+        self.assertIn("no known reason", notes["a in σ_T/σ_N ≈ a tanθ (first loading)"])
+
+    def test_the_papers_conditions_give_no_reason(self):
+        c = self.c
+        c.rate, c.disks, c.box_length = 0.001, 4000, 120.0
+        notes = conditions.flag_rows([row("avalanche angle θ_a", 25.0, 1.0)], c)
+        self.assertIn("no known reason", notes["avalanche angle θ_a"])
+
+
+class Refusal(unittest.TestCase):
+    def test_a_directory_without_ensemble_json(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, "some_run"))
+            err = io.StringIO()
+            with contextlib.redirect_stderr(err), self.assertRaises(SystemExit) as exit:
+                report.main([tmp])
+        self.assertEqual(exit.exception.code, 2)
+        self.assertIn("is not an ensemble directory (no ensemble.json)", err.getvalue())
+        self.assertFalse(os.path.exists(os.path.join(tmp, "report.html")))
+
+
+if __name__ == "__main__":
+    unittest.main()
