@@ -2,10 +2,14 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <fstream>
 
+#include "checkpoint.hpp"
 #include "commands.hpp"
+#include "config_paths.hpp"
 #include "interrupt.hpp"
 #include "run.hpp"
+#include "run_paths.hpp"
 
 namespace unjam::cli {
 namespace {
@@ -30,6 +34,21 @@ namespace {
   std::exit(kExitFailure);
 }
 
+// A new run that fails before it has anything to resume from (no checkpoint, no sample after
+// the first) leaves no directory behind: nothing in it is worth keeping but the error message.
+RunOutcome execute_new_run(const std::filesystem::path& dir, const RunOptions& options) {
+  try {
+    return execute_run(dir, options);
+  } catch (...) {
+    const RunPaths paths(dir);
+    std::ifstream series(paths.series());
+    int lines = 0;
+    for (std::string line; lines < 3 && std::getline(series, line);) ++lines;
+    if (!has_checkpoint(paths.checkpoints()) && lines <= 2) std::filesystem::remove_all(dir);
+    throw;
+  }
+}
+
 struct RunArgs {
   std::string config, out;
   bool force = false, quiet = false;
@@ -50,13 +69,13 @@ void add_run_like(CLI::App& app, const char* name, const char* help, bool deposi
       config.protocol.preset = ProtocolPreset::deposit;
       config.pile_file.clear();
     }
-    if (!config.pile_file.empty())
-      config.pile_file = std::filesystem::absolute(config.pile_file).string();
+    resolve_config_paths(config, args->config);
+    check_referenced_files(config, args->config);
     const std::string dir = args->out.empty() ? "runs/" + config.name : args->out;
     const RunOptions options{args->force, args->quiet};
     create_run(config, dir, options);
     install_interrupt_handlers();
-    exit_with(execute_run(dir, options));
+    exit_with(execute_new_run(dir, options));
   });
 }
 
@@ -67,10 +86,16 @@ void add_config_command(CLI::App& app) {
   auto defaults = std::make_shared<bool>(false);
   auto check = std::make_shared<std::string>();
   cmd->add_flag("--defaults", *defaults, "print the complete default configuration, with comments");
-  cmd->add_option("--check", *check, "check a configuration file and print it resolved");
+  cmd->add_option("--check", *check,
+                  "check a configuration file and the files it names; print it resolved");
   cmd->callback([defaults, check] {
     if (*defaults) fmt::print("{}", default_config_toml());
-    if (!check->empty()) fmt::print("{}", resolved_config_toml(load_config(*check)));
+    if (!check->empty()) {
+      RunConfig config = load_config(*check);
+      resolve_config_paths(config, *check);
+      check_referenced_files(config, *check);
+      fmt::print("{}", resolved_config_toml(config));
+    }
     if (!*defaults && check->empty()) throw CLI::CallForHelp();
   });
 }

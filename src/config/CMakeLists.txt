@@ -3,6 +3,7 @@
 # (re-generated when a preset changes) so a run needs no source tree.
 add_library(unjam_config
   config_check.cpp
+  config_paths.cpp
   config_parse.cpp
   config_presets.cpp
   config_text.cpp

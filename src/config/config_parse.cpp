@@ -191,6 +191,9 @@ class TomlReader {
       reader.field("name", p.name, any, "");
       reader.segments("segments", p.segments, "");
       reader.report_unknown_keys();
+      // A missing key's problem is placed on its table's line.
+      for (const char* k : {".name", ".segments"})
+        state_.lines.emplace(element_path + k, line_of(element));
     }
     value = std::move(protocols);
   }

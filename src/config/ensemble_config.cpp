@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "config_paths.hpp"
 #include "config_presets.hpp"
 #include "config_text.hpp"
 
@@ -9,6 +10,8 @@ namespace unjam {
 
 EnsembleSpec load_ensemble_spec(const std::filesystem::path& file) {
   EnsembleSpec spec = parse_ensemble_spec(config_file_text(file), file.string());
+  // A base file is relative to the ensemble file, like every path of a configuration.
+  if (!preset_toml(spec.base)) spec.base = path_from_config(file, spec.base);
   ensemble_base_config(spec);  // an unknown base fails here, before any run
   return spec;
 }
