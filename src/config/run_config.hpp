@@ -25,6 +25,7 @@ struct OutputSettings {
   bool pictures = true;                 // a PNG of the pile with each snapshot
   double checkpoint_minutes = 5;        // wall-clock time between two checkpoints [min]
   double progress_seconds = 5;          // wall-clock time between two progress lines [s]
+  bool vtk_lab_frame = false;           // ParaView files drawn tilted by θ_g (gravity down)
 };
 
 struct RunConfig {

@@ -4,7 +4,7 @@
 #   series   series.csv and timing.csv
 #   restart  byte streams, World bytes, checkpoints (exact restart)
 #   hdf5     HDF5 files: snapshots, piles, contact tables, contact-problem dumps
-#   render   pictures (PNG) and ParaView files (VTP, PVD)
+#   render   pictures (PNG) and ParaView files (VTM of binary VTP blocks, PVD)
 #   exchange piles and contact networks as CSV and LAMMPS data files (other codes)
 # unjam_io gathers them for the run layer.
 add_library(unjam_files files/atomic_file.cpp files/json_writer.cpp)
@@ -26,7 +26,8 @@ target_link_libraries(unjam_hdf5 PUBLIC unjam_files unjam_solver unjam_measure H
 
 add_library(unjam_render render/raster_image.cpp render/pile_picture.cpp render/vtk_writer.cpp)
 target_include_directories(unjam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG)
+find_package(ZLIB REQUIRED)
+target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG ZLIB::ZLIB)
 
 add_library(unjam_exchange exchange/pile_exchange.cpp)
 target_include_directories(unjam_exchange PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/exchange)

@@ -34,15 +34,16 @@ double sample_value(const World& world, const RunConfig& config, const std::stri
 }  // namespace
 
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
-                          double h, bool picture, std::span<const std::uint8_t> run_state) {
+                          double h, bool picture, std::span<const std::uint8_t> run_state,
+                          const VtkOptions& vtk) {
   write_snapshot(paths.snapshots() / (stem + ".h5"), world, h, run_state);
-  write_vtp(paths.snapshots() / (stem + ".vtp"), world, h);
+  write_vtk_snapshot(paths.snapshots() / (stem + ".vtm"), world, h, vtk);
   if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world);
 }
 
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries) {
   std::vector<PvdEntry> pvd;
-  for (const SnapshotEntry& e : entries) pvd.push_back({e.time, "snapshots/" + e.stem + ".vtp"});
+  for (const SnapshotEntry& e : entries) pvd.push_back({e.time, "snapshots/" + e.stem + ".vtm"});
   write_pvd(paths.collection(), pvd);
 }
 

@@ -11,13 +11,15 @@
 #include "run_config.hpp"
 #include "run_paths.hpp"
 #include "run_state.hpp"
+#include "vtk_writer.hpp"
 
 namespace unjam {
 
-// snapshots/STEM.h5 and STEM.vtp, and pictures/STEM.png when `picture`.
-// `run_state` goes into the HDF5 file (/run/state) for pile.start = "continue".
+// snapshots/STEM.h5 and STEM.vtm (with its blocks in STEM/), and pictures/STEM.png when
+// `picture`. `run_state` goes into the HDF5 file (/run/state) for pile.start = "continue".
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
-                          double h, bool picture, std::span<const std::uint8_t> run_state = {});
+                          double h, bool picture, std::span<const std::uint8_t> run_state = {},
+                          const VtkOptions& vtk = {});
 // snapshots.pvd listing every snapshot written so far.
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries);
 // pile.h5: the final state, the starting point of protocol runs (`pile_file`).

@@ -165,7 +165,8 @@ void RunLoop::snapshot_if_due() {
 void RunLoop::write_snapshot(const std::string& stem) {
   state_.protocol = protocol_.state();
   write_snapshot_files(paths_, stem, world_, config_.h, config_.output.pictures,
-                       snapshot_run_state(state_, config_.pile_file.empty()));
+                       snapshot_run_state(state_, config_.pile_file.empty()),
+                       {config_.output.vtk_lab_frame});
   state_.snapshots.push_back({world_.step, world_.time, world_.tilt_deg, stem});
   write_collection(paths_, state_.snapshots);
 }

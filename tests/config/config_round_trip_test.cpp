@@ -104,8 +104,8 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
   // 2 top-level + pile 10 + contact 3 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
-  // + output 6 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 54);
+  // + output 7 keys (segments are shown commented out).
+  EXPECT_EQ(keys, 55);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
