@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "vec2.hpp"
 
@@ -77,9 +78,13 @@ inline double axis_angle_deg(Vec2 axis, Vec2 n_s) {
   return a;
 }
 
-// Angle of the major principal axis from n_S [°] (Ψ for a stress, Φ for a fabric).
+// Angle of the major principal axis from n_S [°] (Ψ for a stress, Φ for a fabric); NaN when
+// the tensor has no major axis (equal eigenvalues: an empty network's zero tensor), rather than
+// the x axis principal_axes falls back to, which would read as a direction of the network.
 inline double major_direction_deg(const Tensor2& t, Vec2 n_s) {
-  return axis_angle_deg(principal_axes(t).major_axis, n_s);
+  const PrincipalAxes axes = principal_axes(t);
+  if (axes.major == axes.minor) return std::numeric_limits<double>::quiet_NaN();
+  return axis_angle_deg(axes.major_axis, n_s);
 }
 
 }  // namespace unjam
