@@ -50,7 +50,8 @@ class Conditions:
                 return "unknown"
             text = fmt.format(value)
             return text if value == PAPER[key] else f"{text} (paper: {fmt.format(PAPER[key])})"
-        hours = self.wall_seconds / 3600
+        s = self.wall_seconds
+        wall = f"{s / 3600:.2f} h" if s >= 3600 else f"{s / 60:.1f} min" if s >= 60 else f"{s:.1f} s"
         return [
             f"ensemble     {self.directory}",
             f"revision     {self.revision} (unjam {self.version})",
@@ -64,7 +65,7 @@ class Conditions:
             f"tol          {vs(self.tol, 'tol', '{:g}')}",
             f"piles        {vs(self.piles, 'piles')}",
             f"runs         {self.complete} of {self.runs} complete",
-            f"wall time    {hours:.2f} h summed over the runs",
+            f"wall time    {wall} summed over the runs",
         ]
 
 
@@ -139,15 +140,21 @@ def _ratio(value, paper):
     return value / paper if value else math.nan
 
 
+def _rate_reason(c):
+    preset = " (the quick preset's)" if c.base == "quick" else ""
+    return (f"tilt rate {c.rate:g}°/step, {_ratio(c.rate, PAPER['rate']):g}× the paper's "
+            f"{PAPER['rate']:g}{preset}: the pile has that much less time to relax per degree, "
+            "so more contacts sit at the Coulomb limit, the avalanche comes later and "
+            "compaction per second is faster")
+
+
 KNOWN_EFFECTS = [
     (lambda c: c.rate is not None and c.rate > PAPER["rate"],
      ("ν_c", "θ_a", "θ_r", "I_max", "compaction rate", "densification", "Λ", "residual"),
-     lambda c: f"tilt rate {c.rate:g}°/step, {_ratio(c.rate, PAPER['rate']):g}× the paper's "
-               f"{PAPER['rate']:g} (the quick preset's): the pile has that much less time to "
-               "relax per degree, so more contacts sit at the Coulomb limit, the avalanche "
-               "comes later and compaction per second is faster"),
+     _rate_reason),
     (lambda c: c.disks is not None and c.disks < PAPER["disks"],
-     ("thickness", "θ_a", "θ_r", "variation of Z", "solid fraction", "ν_c"),
+     ("thickness", "θ_a", "θ_r", "coordination number Z", "variation of Z", "solid fraction",
+      "ν_c"),
      lambda c: f"N = {c.disks} disks in L = {c.box_length:g} d (paper: 4000 in 120 d): a "
                "thinner pile, with more of it near the walls and the floor"),
     (lambda c: c.mu is not None and c.mu != PAPER["mu"],

@@ -84,6 +84,8 @@ class Conditions(unittest.TestCase):
         self.assertIn("rate         0.01 (paper: 0.001) °/step", text)
         self.assertIn("μ            0.5\n", text)  # the paper's: no remark
         self.assertIn("wall time    1.50 h", text)  # 5400 s
+        self.c.wall_seconds = 90.0
+        self.assertIn("wall time    1.5 min", "\n".join(self.c.lines()))
 
     def test_flags_with_the_known_reason(self):
         rows = [row("avalanche angle θ_a", 25.0, 1.0),  # 24 > 22.5: outside
@@ -95,7 +97,7 @@ class Conditions(unittest.TestCase):
                                                 "maximal density of critical contacts ν_c",
                                                 "a in σ_T/σ_N ≈ a tanθ (first loading)"]))
         self.assertIn("[19.5, 22.5]°", notes["avalanche angle θ_a"])
-        self.assertIn("10× the paper's 0.001", notes["avalanche angle θ_a"])
+        self.assertIn("10× the paper's 0.001 (the quick preset's)", notes["avalanche angle θ_a"])
         self.assertIn("N = 1000 disks in L = 60 d", notes["avalanche angle θ_a"])
         self.assertIn("[6, 10] %", notes["maximal density of critical contacts ν_c"])
         self.assertIn("tilt rate 0.01°/step", notes["maximal density of critical contacts ν_c"])
