@@ -9,7 +9,7 @@ import tempfile
 import time
 import unittest
 
-from unjam_cli import SMALL, read_series, tiny_pile, unjam, write_config
+from unjam_cli import SMALL, UNJAM, read_series, tiny_pile, unjam, write_config
 
 PROGRESS = re.compile(r"step (\d+)/(\d+) \((\d+\.\d)%\) θg ([+-]\d+\.\d+)° (\d+) steps/s "
                       r"ETA (\S+( \S+)*?) sweeps/step")
@@ -63,6 +63,37 @@ class BatchProgress(unittest.TestCase):
         checkpoints = [int(s) for s in re.findall(r"checkpoint at step (\d+)", self.log)]
         self.assertGreaterEqual(len(checkpoints), 1)
         self.assertEqual(checkpoints[-1], summary(self.run_dir)["steps"])  # the final one
+
+
+class TerminalStatusLine(unittest.TestCase):
+    def test_the_status_line_fits_a_narrow_terminal(self):
+        import fcntl, pty, struct, subprocess, termios
+        _, pile = tiny_pile(1)
+        with tempfile.TemporaryDirectory() as tmp:
+            config = write_config(tmp, pile)
+            master, slave = pty.openpty()
+            fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 50, 0, 0))
+            proc = subprocess.Popen([UNJAM, "run", config, "-o", f"{tmp}/r"], stdin=slave,
+                                    stdout=subprocess.DEVNULL, stderr=slave)
+            os.close(slave)
+            out = b""
+            while True:
+                try:
+                    chunk = os.read(master, 4096)
+                except OSError:  # the child closed its end
+                    break
+                if not chunk:
+                    break
+                out += chunk
+            proc.wait()
+            os.close(master)
+        self.assertEqual(proc.returncode, 0)
+        text = out.decode()
+        shown = [p.replace("\x1b[K", "") for p in text.split("\r") if "step " in p]
+        self.assertTrue(shown, text)
+        for line in shown:  # a 50-column terminal: at most 49 characters, no wrap
+            self.assertLessEqual(len(line.rstrip("\n")), 49, line)
+            self.assertRegex(line, r"step \d+/\d+")
 
 
 class Events(unittest.TestCase):
