@@ -4,6 +4,7 @@
 add_library(unjam_config
   config_check.cpp
   config_limits.cpp
+  config_paths.cpp
   config_parse.cpp
   config_presets.cpp
   config_text.cpp

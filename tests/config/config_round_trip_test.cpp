@@ -104,7 +104,7 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
   // 2 top-level + pile 10 + contact 4 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
-  // + output 6 keys (segments are shown commented out).
+  // + output 7 keys (segments are shown commented out).
   EXPECT_EQ(keys, 55);
 }
 
