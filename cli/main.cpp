@@ -5,8 +5,8 @@
 #include <exception>
 
 #include "commands.hpp"
-#include "one_line.hpp"
 #include "conventions.hpp"
+#include "one_line.hpp"
 #include "pile_exchange.hpp"
 #include "run_config.hpp"
 
@@ -28,8 +28,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    // A usage error: one line and exit 2, not CLI11's two lines and codes 105-109.
-    fmt::print(stderr, "error: {} (see unjam --help)\n", unjam::cli::one_line(e.what()));
+    // A usage error: one line naming the word and its nearest valid one (conventions.hpp), and
+    // exit 2, not CLI11's two lines and codes 105-109.
+    std::string message = unjam::cli::usage_message(&app, e);
+    if (!message.empty() && message.back() == '\n') message.pop_back();
+    fmt::print(stderr, "{}\n", unjam::cli::one_line(message));
     return unjam::cli::kExitBadInput;
   } catch (const unjam::PileError& e) {
     fmt::print(stderr, "error: {}\n", unjam::cli::one_line(e.what()));

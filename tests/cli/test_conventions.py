@@ -43,7 +43,7 @@ class Conventions(unittest.TestCase):
     def test_help_shows_defaults(self):
         text = unjam("reproduce", "--help").stdout
         self.assertRegex(text, r"--preset TEXT=quick")
-        self.assertRegex(text, r"-j,--jobs INT:POSITIVE=1")
+        self.assertRegex(text, r"-j,--jobs INT:INT in \[1 - 256\]=1")
 
     def test_completion_knows_every_subcommand(self):
         text = (ROOT / "share" / "unjam.bash-completion").read_text()

@@ -105,7 +105,7 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
   }
   // 2 top-level + pile 10 + contact 4 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
   // + output 7 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 55);
+  EXPECT_EQ(keys, 56);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
