@@ -1,6 +1,7 @@
 #include "bench_pile.hpp"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <chrono>
 
@@ -50,6 +51,12 @@ World deposit(int disks, std::uint64_t seed) {
 }
 
 }  // namespace
+
+std::string host_name() {
+  char buf[256] = {};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
 
 World cached_pile(const std::filesystem::path& cache, int disks, std::uint64_t seed) {
   if (std::filesystem::exists(cache)) return read_snapshot(cache).world;

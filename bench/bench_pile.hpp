@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "moreau_jean.hpp"
 #include "world.hpp"
@@ -16,5 +17,8 @@ StepSettings paper_step_settings(double d_min);
 // settled until E_k per grain < 1e-8 m̄ g d̄ for 1000 consecutive steps. Read from `cache` if it
 // exists, else deposited (minutes for 4000 disks, with progress on stdout) and written there.
 World cached_pile(const std::filesystem::path& cache, int disks, std::uint64_t seed);
+
+// This machine's name: the default results file is bench/results/<host name>.csv.
+std::string host_name();
 
 }  // namespace unjam::bench

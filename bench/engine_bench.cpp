@@ -145,12 +145,6 @@ std::string utc_now() {
   return buf;
 }
 
-std::string host_name() {
-  char buf[256] = {};
-  gethostname(buf, sizeof buf - 1);
-  return buf;
-}
-
 // ms_per_step and ns_per_update are wall times; the _cpu variants scale them by the loop's
 // CPU/wall ratio (the share of the core this process had), which removes the time the core
 // was held by others on a shared machine. other_ms = everything outside the sweeps and checks.

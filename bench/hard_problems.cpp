@@ -8,7 +8,6 @@
 //   hard_problems compare DIR...   solves every dump of the directories with each method and
 //       appends one row per (problem, method) to bench/results/<machine>_hard_problems.csv.
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -150,12 +149,6 @@ Result solve_timed(const ContactProblem& problem, const SolverSettings& s, int r
     if (k == 0) r.reference = convergence_norms(p, s.tol);
   }
   return r;
-}
-
-std::string host_name() {
-  char buf[256] = {};
-  gethostname(buf, sizeof buf - 1);
-  return buf;
 }
 
 constexpr const char* kHeader =
