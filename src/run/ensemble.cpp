@@ -47,7 +47,7 @@ bool execute_member(const EnsembleRun& run, const std::filesystem::path& root,
   progress.started(run.name, dir);
   RunStatus status = RunStatus::interrupted;
   try {
-    if (!std::filesystem::exists(dir / "config.toml")) create_run(run.config, dir, {true, o.quiet});
+    if (!run_is_created(dir)) create_run(run.config, dir, {true, o.quiet});
     status = o.jobs > 1 ? run_child(o.program, dir) : execute_run(dir, {false, o.quiet}).status;
   } catch (...) {
     progress.ended(run.name, "failed");

@@ -51,6 +51,10 @@ RunConfig checked_config(const RunPaths& paths, const RunOptions& options) {
 
 }  // namespace
 
+bool run_is_created(const std::filesystem::path& dir) {
+  return std::filesystem::exists(RunPaths(dir).provenance());
+}
+
 bool run_is_complete(const std::filesystem::path& dir) {
   const std::filesystem::path summary = RunPaths(dir).summary();
   if (!std::filesystem::exists(summary)) return false;

@@ -37,6 +37,9 @@ struct RunOptions {
 void create_run(const RunConfig& config, const std::filesystem::path& dir,
                 const RunOptions& options);
 
+// True once create_run has finished with DIR: it writes provenance.json last, so a directory a
+// kill stopped mid-creation (config.toml without provenance.json) is made again, not resumed.
+bool run_is_created(const std::filesystem::path& dir);
 // True when the run in `dir` has finished (its summary says complete).
 bool run_is_complete(const std::filesystem::path& dir);
 
