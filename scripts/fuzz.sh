@@ -12,9 +12,11 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DUNJAM_FUZZ=ON -DUNJAM_PYTHON=OFF \
   "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_snapshot fuzz_checkpoint
-# HDF5 (not instrumented) asks malloc for absurd sizes on corrupt metadata and handles the
-# NULL it gets: let it, as the real program does.
-export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp" ASAN_OPTIONS="allocator_may_return_null=1"
+# HDF5 (not instrumented) asks malloc for absurd sizes on corrupt metadata (4 GiB seen) and
+# handles the NULL it gets: allocations over 1 GiB fail instead of being reported by libFuzzer
+# as out-of-memory, as the real program's would on this machine.
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"
+export ASAN_OPTIONS="allocator_may_return_null=1:max_allocation_size_mb=1024"
 status=0
 for target in config snapshot checkpoint; do
   found=build-fuzz/fuzz/found-$target
