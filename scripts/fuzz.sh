@@ -22,7 +22,8 @@ for target in config snapshot checkpoint; do
   found=build-fuzz/fuzz/found-$target
   mkdir -p "$found"
   echo "fuzz: $target for $seconds s"
-  build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -print_final_stats=1 -timeout=10 \
+  build-fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" \
+    -print_final_stats=1 -timeout=10 \
     -rss_limit_mb=2048 "$found" "fuzz/corpus/$target" 2>&1 |
     grep -E "DONE|stat::|ERROR|SUMMARY|crash-|leak-|timeout-" || status=1
 done
