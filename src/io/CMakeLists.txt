@@ -24,7 +24,8 @@ add_library(unjam_hdf5
 target_include_directories(unjam_hdf5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hdf5)
 target_link_libraries(unjam_hdf5 PUBLIC unjam_files unjam_solver unjam_measure HDF5::HDF5)
 
-add_library(unjam_render render/raster_image.cpp render/pile_picture.cpp render/vtk_writer.cpp)
+add_library(unjam_render render/raster_image.cpp render/text.cpp render/pile_picture.cpp
+                         render/picture_legend.cpp render/vtk_writer.cpp)
 target_include_directories(unjam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 find_package(ZLIB REQUIRED)
 target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG ZLIB::ZLIB)

@@ -91,6 +91,16 @@ void RasterImage::fill_disk(double cx, double cy, double radius, Rgb colour) {
         [&](double x, double y) { return coverage_of(distance(x - cx, y - cy) - radius); });
 }
 
+void RasterImage::fill_rect(int x0, int y0, int x1, int y1, Rgb colour) {
+  for (int j = std::max(0, y0); j < std::min(height_, y1); ++j)
+    for (int i = std::max(0, x0); i < std::min(width_, x1); ++i) {
+      std::uint8_t* p = &rgb_[3 * (static_cast<std::size_t>(j) * width_ + i)];
+      p[0] = colour.r;
+      p[1] = colour.g;
+      p[2] = colour.b;
+    }
+}
+
 void RasterImage::stroke_circle(double cx, double cy, double radius, double line_width,
                                 Rgb colour) {
   const double e = radius + 0.5 * line_width + 1;

@@ -28,6 +28,8 @@ class RasterImage {
   Rgb pixel(int x, int y) const;
 
   void fill_disk(double cx, double cy, double radius, Rgb colour);
+  // Sets the pixels [x0, x1) × [y0, y1) (clipped to the image) to `colour`, unblended.
+  void fill_rect(int x0, int y0, int x1, int y1, Rgb colour);
   void stroke_circle(double cx, double cy, double radius, double line_width, Rgb colour);
   enum class Cap { round, butt };
   // A segment of the given width; butt caps end it square at its end points.
