@@ -1,7 +1,7 @@
 add_executable(unjam main.cpp conventions.cpp run_commands.cpp inspect_command.cpp inspect_ensemble.cpp
                      measure_command.cpp
                      ensemble_commands.cpp columns_command.cpp
-                     convert_command.cpp)
+                     convert_command.cpp movie_command.cpp)
 target_link_libraries(unjam PRIVATE unjam_run CLI11::CLI11 fmt::fmt MPI::MPI_CXX)
 target_compile_definitions(unjam PRIVATE UNJAM_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -19,5 +19,6 @@ void add_measure_command(CLI::App& app);
 void add_ensemble_commands(CLI::App& app);  // ensemble, reproduce
 void add_columns_command(CLI::App& app);
 void add_convert_command(CLI::App& app);  // piles to and from CSV, LAMMPS, HDF5
+void add_movie_command(CLI::App& app);    // a run's snapshots as an MP4 (ffmpeg)
 
 }  // namespace unjam::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   unjam::cli::add_ensemble_commands(app);
   unjam::cli::add_columns_command(app);
   unjam::cli::add_convert_command(app);
+  unjam::cli::add_movie_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

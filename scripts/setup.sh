@@ -8,7 +8,8 @@ packages=(build-essential cmake pkg-config git
   libcli11-dev libtomlplusplus-dev libfmt-dev libspdlog-dev libhdf5-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libopenmpi-dev openmpi-bin pybind11-dev
   clang-format clang libclang-rt-14-dev
-  python3 python3-dev python3-numpy python3-matplotlib python3-h5py)
+  python3 python3-dev python3-numpy python3-matplotlib python3-h5py
+  ffmpeg)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,10 +1,14 @@
 #include "child_process.hpp"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 #include "atomic_file.hpp"
 
@@ -33,12 +37,35 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
   return p;
 }
 
+// posix_spawn's file actions: standard input from /dev/null, output and error to `output`.
+class Redirection {
+ public:
+  explicit Redirection(const std::filesystem::path& output) : path_(output.string()) {
+    posix_spawn_file_actions_init(&actions_);
+    if (path_.empty()) return;
+    posix_spawn_file_actions_addopen(&actions_, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions_, 1, path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions_, 1, 2);
+  }
+  ~Redirection() { posix_spawn_file_actions_destroy(&actions_); }
+  Redirection(const Redirection&) = delete;
+  Redirection& operator=(const Redirection&) = delete;
+  const posix_spawn_file_actions_t* actions() const { return &actions_; }
+
+ private:
+  std::string path_;  // the output file, kept as long as the actions that name it
+  posix_spawn_file_actions_t actions_;
+};
+
 }  // namespace
 
-int run_process(const std::vector<std::string>& argv, const std::vector<std::string>& environment) {
+int run_process(const std::vector<std::string>& argv, const std::vector<std::string>& environment,
+                const std::filesystem::path& output) {
   std::vector<std::string> args = argv, env = merged_environment(environment);
+  const Redirection redirection(output);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, args.front().c_str(), nullptr, nullptr,
+  const int spawned = posix_spawn(&pid, args.front().c_str(), redirection.actions(), nullptr,
                                   pointers(args).data(), pointers(env).data());
   if (spawned != 0) throw IoError("cannot start " + args.front() + ": " + std::strerror(spawned));
   int status = 0;
@@ -46,6 +73,19 @@ int run_process(const std::vector<std::string>& argv, const std::vector<std::str
     if (errno != EINTR) throw IoError("waiting for " + args.front() + ": " + std::strerror(errno));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::filesystem::path find_program(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (name.empty() || name.find('/') != std::string::npos || !path) return {};
+  std::stringstream dirs(path);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(candidate, ec) && access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+  }
+  return {};
 }
 
 }  // namespace unjam
