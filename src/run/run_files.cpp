@@ -35,16 +35,22 @@ double sample_value(const World& world, const RunConfig& config, const std::stri
 
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
                           double h, bool picture, std::span<const std::uint8_t> run_state,
-                          const VtkOptions& vtk) {
+                          const VtkOptions& vtk, const MeasureSettings& measure) {
   write_snapshot(paths.snapshots() / (stem + ".h5"), world, h, run_state);
   write_vtk_snapshot(paths.snapshots() / (stem + ".vtm"), world, h, vtk);
-  if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world);
+  PictureSettings settings;
+  settings.measure = measure;
+  if (picture) write_pile_picture(paths.pictures() / (stem + ".png"), world, settings);
 }
 
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries) {
-  std::vector<PvdEntry> pvd;
-  for (const SnapshotEntry& e : entries) pvd.push_back({e.time, "snapshots/" + e.stem + ".vtm"});
-  write_pvd(paths.collection(), pvd);
+  std::vector<PvdEntry> by_time, by_angle;
+  for (const SnapshotEntry& e : entries) {
+    by_time.push_back({e.time, "snapshots/" + e.stem + ".vtm"});
+    by_angle.push_back({e.tilt_deg, "snapshots/" + e.stem + ".vtm"});
+  }
+  write_pvd(paths.collection(), by_time);
+  write_pvd(paths.theta_collection(), by_angle);
 }
 
 void write_pile(const RunPaths& paths, const World& world, double h) {

@@ -16,11 +16,13 @@
 namespace unjam {
 
 // snapshots/STEM.h5 and STEM.vtm (with its blocks in STEM/), and pictures/STEM.png when
-// `picture`. `run_state` goes into the HDF5 file (/run/state) for pile.start = "continue".
+// `picture` (its strong/weak split by `measure`, as series.csv's). `run_state` goes into the
+// HDF5 file (/run/state) for pile.start = "continue".
 void write_snapshot_files(const RunPaths& paths, const std::string& stem, const World& world,
                           double h, bool picture, std::span<const std::uint8_t> run_state = {},
-                          const VtkOptions& vtk = {});
-// snapshots.pvd listing every snapshot written so far.
+                          const VtkOptions& vtk = {}, const MeasureSettings& measure = {});
+// snapshots.pvd listing every snapshot written so far with its time t [s], and
+// snapshots_theta.pvd listing the same files with θ_g [°] as their time value.
 void write_collection(const RunPaths& paths, const std::vector<SnapshotEntry>& entries);
 // pile.h5: the final state, the starting point of protocol runs (`pile_file`).
 void write_pile(const RunPaths& paths, const World& world, double h);

@@ -17,7 +17,9 @@ struct RunPaths {
   std::filesystem::path summary() const { return dir / "summary.json"; }
   std::filesystem::path pile() const { return dir / "pile.h5"; }
   std::filesystem::path snapshots() const { return dir / "snapshots"; }
-  std::filesystem::path collection() const { return dir / "snapshots.pvd"; }
+  std::filesystem::path collection() const { return dir / "snapshots.pvd"; }  // time: t [s]
+  // The same snapshots with θ_g [°] as ParaView's time value.
+  std::filesystem::path theta_collection() const { return dir / "snapshots_theta.pvd"; }
   std::filesystem::path pictures() const { return dir / "pictures"; }
   std::filesystem::path checkpoints() const { return dir / "checkpoint"; }
 };
