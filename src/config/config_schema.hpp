@@ -210,6 +210,9 @@ void visit_output_fields(RunConfig& c, V& v) {
   OutputSettings& o = c.output;
   v.table("output", "what the run writes");
   v.field("sample_every", o.sample_every, at_least_one, "steps between two sample rows");
+  v.field("include_deposition", o.include_deposition, any,
+          "series.csv of a run that deposits its pile: also the deposition's rows (segment 0); "
+          "false = from the settled pile on, segments counted from the protocol's first");
   v.field("snapshot_angles", o.snapshot_angles, open_angle,
           "snapshots and pictures when theta_g reaches these angles [deg]");
   v.field("snapshot_every", o.snapshot_every, non_negative, "steps between snapshots; 0 = none");

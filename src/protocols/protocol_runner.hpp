@@ -51,6 +51,12 @@ class ProtocolRunner {
 
   SampleLabels labels(const World& world) const;
   bool finished() const { return state_.done; }
+  // The current segment has begun and is over with the state `world` (the next prepare_step
+  // ends it).
+  bool segment_over(const World& world) const {
+    return !state_.done && state_.segment_step >= 0 &&
+           segment_over(segments_[state_.segment], world);
+  }
   const ProtocolState& state() const { return state_; }
   void restore(const ProtocolState& state) { state_ = state; }
   const std::vector<Segment>& segments() const { return segments_; }

@@ -34,6 +34,13 @@ bool crossed(double before, double after, double angle) {
   return (before < angle && after >= angle) || (before > angle && after <= angle);
 }
 
+// The run's own deposition is segment 0; when it is left out of the series, the protocol's
+// segments are counted from 0, as in a run from a pile file, and the settled pile's row (the
+// last of the deposition) is the protocol's first.
+bool deposition_left_out(const RunConfig& c) {
+  return c.pile_file.empty() && !c.output.include_deposition;
+}
+
 }  // namespace
 
 std::vector<Segment> run_segments(const RunConfig& c) {
@@ -85,7 +92,7 @@ void RunLoop::start_fresh() {
   series_.emplace(SeriesWriter::create(paths_.series(), column_names()));
   timing_.emplace(SeriesWriter::create(paths_.timing(), kTimingColumns));
   take_reference_if_due();
-  write_sample(nullptr);
+  if (!leaves_out_row()) write_sample(nullptr);
   write_snapshot(fmt::format("step{:09d}", world_.step));
 }
 
@@ -112,13 +119,18 @@ void RunLoop::take_reference_if_due() {
   state_.reference_taken = true;
 }
 
+bool RunLoop::leaves_out_row() const {
+  return deposition_left_out(config_) && protocol_.state().segment == 0 && !protocol_.finished();
+}
+
 std::vector<double> RunLoop::index_columns() const {
   const SampleLabels l = protocol_.labels(world_);
+  const int segment = deposition_left_out(config_) ? std::max(0, l.segment - 1) : l.segment;
   ColumnRow row(ColumnKind::index);
   row.put("step", static_cast<double>(world_.step));
   row.put("time", world_.time);
   row.put("theta_g", world_.tilt_deg);
-  row.put("segment", static_cast<double>(l.segment));
+  row.put("segment", static_cast<double>(segment));
   row.put("branch", static_cast<double>(l.branch));
   row.put("cycle", static_cast<double>(l.cycle));
   return row.take();
@@ -144,6 +156,7 @@ void RunLoop::write_sample(const StepStats* st) {
     row.push_back(v);
   for (double v : solver_columns(st)) row.push_back(v);
   series_->write_row(row);
+  last_row_step_ = world_.step;
 }
 
 void RunLoop::write_timing(const StepStats* st) {
@@ -166,7 +179,7 @@ void RunLoop::write_snapshot(const std::string& stem) {
   state_.protocol = protocol_.state();
   write_snapshot_files(paths_, stem, world_, config_.h, config_.output.pictures,
                        snapshot_run_state(state_, config_.pile_file.empty()),
-                       {config_.output.vtk_lab_frame});
+                       {config_.output.vtk_lab_frame}, config_.measure);
   state_.snapshots.push_back({world_.step, world_.time, world_.tilt_deg, stem});
   write_collection(paths_, state_.snapshots);
 }
@@ -235,10 +248,11 @@ RunOutcome RunLoop::run() {
     events.after_step(prepared, protocol_, world_);
     state_.max_overlap = std::max(state_.max_overlap, st.max_overlap);
     if (!st.solve.converged) log_unconverged(st);
-    if (world_.step % config_.output.sample_every == 0) {
-      write_sample(&st);
-      write_timing(&st);
-    }
+    // A left-out deposition still gives its last row: the settled pile, the protocol's start.
+    const bool settled = leaves_out_row() && protocol_.segment_over(world_);
+    const bool due = world_.step % config_.output.sample_every == 0;
+    if ((due && !leaves_out_row()) || settled) write_sample(&st);
+    if (due) write_timing(&st);
     snapshot_if_due();
     progress.update({world_.step, world_.tilt_deg, st.solve.sweeps, st.solve.converged,
                      static_cast<std::int64_t>(st.contacts)});
@@ -261,7 +275,8 @@ RunOutcome RunLoop::run() {
 // truncating the series to it then rewrites the final row once.
 void RunLoop::finish(RunOutcome& outcome) {
   write_checkpoint();
-  if (world_.step % config_.output.sample_every != 0) write_sample(nullptr);
+  if (world_.step % config_.output.sample_every != 0 && last_row_step_ != world_.step)
+    write_sample(nullptr);
   write_snapshot(fmt::format("step{:09d}", world_.step));
   if (config_.pile_file.empty()) write_pile(paths_, world_, config_.h);
   write_summary(paths_, config_, world_, protocol_.state(), state_, "complete");

@@ -32,6 +32,9 @@ class RunLoop {
   void take_reference_if_due();
   std::vector<double> index_columns() const;
   std::vector<double> solver_columns(const StepStats* stats) const;
+  // The deposition of this run is left out of series.csv (output.include_deposition = false)
+  // and the run is depositing now.
+  bool leaves_out_row() const;
   void write_sample(const StepStats* stats);
   void write_timing(const StepStats* stats);
   void snapshot_if_due();
@@ -51,7 +54,8 @@ class RunLoop {
   ProtocolRunner protocol_;
   RunState state_;
   std::optional<SeriesWriter> series_, timing_;
-  double wall_start_ = 0;  // steady clock [s] at start, for timing.csv
+  double wall_start_ = 0;            // steady clock [s] at start, for timing.csv
+  std::int64_t last_row_step_ = -1;  // the step of the last row of series.csv written here
 };
 
 // The protocol of a run: a settle segment first when it deposits its own pile, then the

@@ -1,5 +1,6 @@
 # Process-level tests of the unjam program, as a user runs it (Python unittest driving the binary).
-foreach(suite test_runs test_resume test_ensembles test_columns test_trust test_everyday test_conventions)
+foreach(suite test_runs test_resume test_ensembles test_columns test_trust test_everyday test_conventions
+              test_visual)
   add_test(NAME cli_${suite} COMMAND /usr/bin/python3 -m unittest -v ${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_${suite} PROPERTIES LABELS cli TIMEOUT 900
