@@ -16,6 +16,7 @@ StepSettings paper_step_settings(double d_min) {
   s.detection.alert = 0.1 * 0.5 * d_min;
   s.law.mu_grain = 0.5;
   s.law.mu_wall = 0.5;
+  s.law.overlap_slop = 1e-4 * 0.5 * (d_min + 1.5 * d_min);  // 1e-4 d̄, d_max = 1.5 d_min
   return s;
 }
 

@@ -92,8 +92,9 @@ struct StepLog {
 py::dict step(PyWorld& self, std::int64_t n, const py::object& config) {
   if (n < 0) throw PileError("step: n = " + std::to_string(n) + " is negative");
   const RunConfig& c = config_of(config);
-  // The alert distance from the world's smallest radius, as a run from a pile file.
-  const StepSettings settings = step_settings(c, self.world.disks.min_radius());
+  // The alert distance and the overlap slop from the world's radii, as a run from a pile file.
+  const StepSettings settings =
+      step_settings(c, self.world.disks.min_radius(), self.world.disks.mean_diameter());
   self.h = settings.h;
   StepLog log;
   bool interrupted = false;

@@ -128,6 +128,9 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.field("overlap_recovery", c.contact.overlap_recovery, Limits{0, 1},
           "beta: an overlapping pair separates at beta |gap| / h, recovering that fraction of "
           "its overlap per step; 0 keeps overlaps as SPEC 2.3 (never pushed out) [-]");
+  v.field("overlap_slop", c.overlap_slop, Limits{0, 1},
+          "overlaps up to this depth are kept as they are; recovery acts on the excess "
+          "[mean diameters]");
   v.field("alert_factor", c.alert_factor, positive,
           "alert distance = alert_factor x r_min: pairs closer than it are contacts [-]");
   v.table("time", "Moreau-Jean theta-method");

@@ -27,8 +27,11 @@ ConfigError::ConfigError(std::string file, int line, std::string key, std::strin
       key_(std::move(key)),
       reason_(std::move(reason)) {}
 
-StepSettings step_settings(const RunConfig& config, double r_min) {
-  return {config.h, config.theta, {config.alert_factor * r_min}, config.contact, config.solver};
+StepSettings step_settings(const RunConfig& config, double r_min, double d_mean) {
+  StepSettings s{
+      config.h, config.theta, {config.alert_factor * r_min}, config.contact, config.solver};
+  s.law.overlap_slop = config.overlap_slop * d_mean;
+  return s;
 }
 
 std::string config_file_text(const std::filesystem::path& file) {

@@ -37,6 +37,7 @@ struct RunConfig {
   double gravity = 9.81;            // |g| [m/s²]
   ContactLaw contact;               // friction coefficients
   double alert_factor = 0.1;        // alert distance = alert_factor × r_min [-]
+  double overlap_slop = 1e-4;       // overlaps kept up to this depth (gap_term) [d̄]
   double h = 2e-4;                  // time step [s]
   double theta = 0.5;               // θ of the θ-method [-]
   SolverSettings solver;
@@ -81,8 +82,9 @@ RunConfig parse_config(std::string_view toml_text, std::string_view file_name);
 void validate(const RunConfig& config);
 
 // The settings of the time step, derived once where a run starts, when its pile is known: the
-// alert distance is alert_factor × r_min [m], r_min the smallest radius of the pile.
-StepSettings step_settings(const RunConfig& config, double r_min);
+// alert distance is alert_factor × r_min [m], r_min the smallest radius of the pile; the overlap
+// slop is overlap_slop × d_mean [m], d_mean the pile's mean diameter.
+StepSettings step_settings(const RunConfig& config, double r_min, double d_mean);
 
 // The complete default configuration (the `paper` preset): every key with a comment giving its
 // meaning and unit. parse_config of this text gives default_config() back exactly.

@@ -30,6 +30,12 @@ double alert_radius(const RunConfig& c, const World& w) {
   return c.pile_file.empty() ? c.pile.d_min / 2 : w.disks.min_radius();
 }
 
+// d̄ of the overlap slop, the same way: the nominal (d_min + d_max) / 2 of a deposited pile, the
+// mean diameter of a loaded pile.
+double mean_diameter(const RunConfig& c, const World& w) {
+  return c.pile_file.empty() ? 0.5 * (c.pile.d_min + c.pile.d_max) : w.disks.mean_diameter();
+}
+
 bool crossed(double before, double after, double angle) {
   return (before < angle && after >= angle) || (before > angle && after <= angle);
 }
@@ -64,7 +70,7 @@ void RunLoop::start() {
     resume_from_checkpoint();
   else
     start_fresh();
-  step_ = step_settings(config_, alert_radius(config_, world_));
+  step_ = step_settings(config_, alert_radius(config_, world_), mean_diameter(config_, world_));
 }
 
 void RunLoop::start_fresh() {

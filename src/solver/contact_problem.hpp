@@ -19,6 +19,7 @@ struct BodyVelocity {
 struct ContactProblem {
   double h = 0;                      // time step [s]
   double overlap_recovery = 0;       // β of gap_term (local_law.hpp) [-]
+  double overlap_slop = 0;           // s of gap_term: overlaps kept as they are up to s [m]
   std::vector<BodyVelocity> bodies;  // velocities: free on input, final on output
   std::vector<Contact> contacts;     // impulses: warm start on input, solution on output
 };

@@ -82,9 +82,16 @@ inline LocalSolution project_coulomb(double rn_trial, double rt_trial, double mu
 // overlap / solid fraction C / Z at the end: β = 0 with the adaptive check 3.5e-3 d̄ / 0.8024 /
 // 3.313 (the drift compacts the pile); β = 0 with a check every 10 sweeps 6.3e-4 / 0.7992 /
 // 3.252; β = 0.01 adaptive 1.5e-4 / 0.7990 / 3.236 (median sweeps per step 3 instead of 1).
-inline double gap_term(double gap, double inv_h, double recovery) {
+// Overlaps up to the slop s ≥ 0 [m] are left alone (as with β = 0) and only the excess is
+// recovered: an overlapping pair separates at β(|g_m| − s)/h once |g_m| > s. Without the slop,
+// the adaptive cadence (one sweep a quiet step) and β = 0.01 keep a resting pile jittering at
+// E_k ≈ 6e-8 m g d̄ per grain (a 300-disk pile never settled below 1e-8 in 20 000 steps, nor did
+// the 1000-disk depositions, all stopped at the 400 000-step cap): recovered pairs pass from
+// overlap to gap and back within the solver's residual. With s = 1e-4 d̄ a settled pile has no
+// pair to recover and settles as with β = 0, while a drift beyond s is pulled back.
+inline double gap_term(double gap, double inv_h, double recovery, double slop) {
   if (gap > 0.0) return gap * inv_h;
-  return recovery > 0.0 ? recovery * gap * inv_h : 0.0;
+  return recovery > 0.0 && gap < -slop ? recovery * (gap + slop) * inv_h : 0.0;
 }
 
 struct LocalProblem {

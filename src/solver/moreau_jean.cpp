@@ -38,6 +38,7 @@ void MoreauJean::predict(const World& w, const StepSettings& s) {
   const Vec2 g = w.gravity_vector();
   problem_.h = s.h;
   problem_.overlap_recovery = s.law.overlap_recovery;
+  problem_.overlap_slop = s.law.overlap_slop;
   problem_.bodies.resize(n + kWallCount);
   xm_.resize(n);
   ym_.resize(n);

@@ -122,7 +122,7 @@ void pack(const ContactProblem& p, std::int32_t n_disks, SolverWorkspace& ws) {
   for (std::size_t k = 0; k < n; ++k) {
     const Contact& c = p.contacts[k];
     set_lane(out[ws.position[k] / W], ws.position[k] % W, c,
-             gap_term(c.gap, inv_h, p.overlap_recovery), c.a >= n_disks);
+             gap_term(c.gap, inv_h, p.overlap_recovery, p.overlap_slop), c.a >= n_disks);
     const v2d w = v2d{1.0, 1.0} / v2d{c.inv_w_nn, c.inv_w_tt};  // c.w_nn(), c.w_tt() at once
     ws.w_nn[k] = w[0];
     ws.w_tt[k] = w[1];
@@ -396,7 +396,8 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
   NormSums sums;
   for (const Contact& c : p.contacts) {
     const LocalVelocity u = local_velocity(c, p.bodies[c.a], p.bodies[c.b]);
-    const LocalSolution s = local_solution(c, u, gap_term(c.gap, inv_h, p.overlap_recovery));
+    const LocalSolution s =
+        local_solution(c, u, gap_term(c.gap, inv_h, p.overlap_recovery, p.overlap_slop));
     sums.add(c.rn, c.rt, s.rn, s.rt, c.w_nn(), c.w_tt());
   }
   return sums.norms(tol);

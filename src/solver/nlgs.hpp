@@ -34,12 +34,12 @@ enum class CheckCadence { fixed, adaptive };
 enum class SweepOrder { forward, backward, symmetric };
 
 struct SolverSettings {
-  ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
-  double tol = 1.666e-4;                         // tolerance of the norms [-]
-  CheckCadence cadence = CheckCadence::fixed;    // when to check
+  ConvergenceNorm norm = ConvergenceNorm::qm16;   // criterion (see is_converged)
+  double tol = 1.666e-4;                          // tolerance of the norms [-]
+  CheckCadence cadence = CheckCadence::adaptive;  // when to check
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
-  SweepOrder order = SweepOrder::forward;  // direction of the sweeps
-  int max_sweeps = 10000;                  // sweep cap per step
+  SweepOrder order = SweepOrder::backward;  // direction of the sweeps
+  int max_sweeps = 10000;                   // sweep cap per step
   int scramble_every = 0;          // a new seeded random order every this many sweeps (0 = never)
   double relaxation = 1.0;         // ω: R ← ω R_local + (1 − ω) R
   bool shuffle = false;            // sweep in a seeded random order

@@ -104,22 +104,24 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 10 + contact 4 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 10 + contact 5 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
   // + output 8 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 57);
+  EXPECT_EQ(keys, 58);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
-// product: 1 ulp. The other step settings are the configuration's own.
+// product: 1 ulp; so is the overlap slop, 1e-4 × d̄. The other step settings are the configuration's
+// own.
 TEST(ConfigRoundTrip, AlertDistanceIsDerivedFromTheSmallestRadius) {
   const RunConfig c = parse_config("[time]\nh = 1e-4\n[contact]\nmu_wall = 0.25\n", "a.toml");
-  const StepSettings s = step_settings(c, 1e-3);
+  const StepSettings s = step_settings(c, 1e-3, 2.5e-3);
   EXPECT_NEAR(s.detection.alert, 1e-4, 1e-4 * 2.3e-16);
   EXPECT_EQ(s.h, 1e-4);
   EXPECT_EQ(s.law.mu_wall, 0.25);
   EXPECT_EQ(s.law.mu_grain, 0.5);
+  EXPECT_NEAR(s.law.overlap_slop, 2.5e-7, 2.5e-7 * 2.3e-16);  // 1e-4 d̄, d̄ = 2.5 mm
   const RunConfig wider = parse_config("[contact]\nalert_factor = 0.25\n", "alert.toml");
-  EXPECT_NEAR(step_settings(wider, 1e-3).detection.alert, 2.5e-4, 2.5e-4 * 2.3e-16);
+  EXPECT_NEAR(step_settings(wider, 1e-3, 2.5e-3).detection.alert, 2.5e-4, 2.5e-4 * 2.3e-16);
 }
 
 // presets/paper.toml was written from the SPEC's numbers; the struct defaults from the headers.

@@ -16,9 +16,11 @@
 namespace unjam {
 namespace {
 
+// The step settings a run derives from the default configuration for this pile.
 StepSettings paper_step(const World& w) {
   StepSettings s;  // h = 2e-4 s, θ = 1/2
   s.detection.alert = 0.1 * w.disks.min_radius();
+  s.law.overlap_slop = 1e-4 * w.disks.mean_diameter();
   s.law.mu_grain = 0.5;
   s.law.mu_wall = 0.5;
   return s;

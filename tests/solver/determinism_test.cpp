@@ -35,25 +35,26 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
 // when anything changes the floating-point operations of a step (their order included). A
 // change that does so on purpose (e.g. a reordered sweep) must update them in the same commit
 // and say why; an unexpected change means results are no longer reproducible across builds.
-//   kGoldenHash: the default settings (a check every 10 sweeps, forward sweeps, overlaps
-// kept); its value is the hash of the engine before the adaptive cadence (unchanged since).
-//   kGoldenHashFast: the fast configuration of the README (adaptive check cadence, backward
-// sweeps, overlap recovery 0.01).
-constexpr std::uint64_t kGoldenHash = 0x927d48ecc7456096;
-constexpr std::uint64_t kGoldenHashFast = 0x53bd626e161a54b9;
+//   kGoldenHash: the default settings (adaptive check cadence, backward sweeps, overlap recovery
+// 0.01 beyond a slop of 1e-4 d̄). It changed when these became the defaults (issue 8); before,
+// 0x53bd626e161a54b9 was this configuration without the slop.
+//   kGoldenHashReference: the engine before the adaptive cadence (a check every 10 sweeps,
+// forward sweeps, overlaps kept), selectable as the reference; unchanged since it was written.
+constexpr std::uint64_t kGoldenHash = 0x6f4758f83f9eadbd;
+constexpr std::uint64_t kGoldenHashReference = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
   const std::uint64_t h = run(initial(), settings(false, 0), kSteps);
   EXPECT_EQ(h, kGoldenHash) << std::hex << "0x" << h;
 }
 
-TEST(Determinism, GoldenHashFastConfiguration) {
+TEST(Determinism, GoldenHashReferenceSettings) {
   StepSettings s = settings(false, 0);
-  s.solver.cadence = CheckCadence::adaptive;
-  s.solver.order = SweepOrder::backward;
-  s.law.overlap_recovery = 0.01;
+  s.solver.cadence = CheckCadence::fixed;
+  s.solver.order = SweepOrder::forward;
+  s.law.overlap_recovery = 0.0;
   const std::uint64_t h = run(initial(), s, kSteps);
-  EXPECT_EQ(h, kGoldenHashFast) << std::hex << "0x" << h;
+  EXPECT_EQ(h, kGoldenHashReference) << std::hex << "0x" << h;
 }
 
 // The same configuration run twice, by two MoreauJean objects, gives the same bits.

@@ -71,7 +71,9 @@ ConvergenceNorms reference_norms(const ContactProblem& p, double tol) {
     const double w_nn = 1 / c.inv_w_nn, w_tt = 1 / c.inv_w_tt;
     const double un0 = dot(dv, nrm) - w_nn * c.rn;
     const double ut0 = dot(dv, t) - c.ra * A.w - c.rb * B.w - w_tt * c.rt;
-    const LocalSolution s = solve_local({un0 + std::max(0.0, c.gap / p.h), ut0, w_nn, w_tt, c.mu});
+    const LocalSolution s =
+        solve_local({un0 + gap_term(c.gap, 1 / p.h, p.overlap_recovery, p.overlap_slop), ut0, w_nn,
+                     w_tt, c.mu});
     const double mrn = 0.5 * (c.rn + s.rn), mrt = 0.5 * (c.rt + s.rt);
     if (mrn == 0 && mrt == 0) continue;
     ++n;

@@ -15,10 +15,12 @@ constexpr double kRho = 2600;   // [kg/m³]
 constexpr double kDMin = 2e-3;  // [m]
 constexpr double kDMax = 3e-3;  // [m]
 
-// The paper's settings: h = 2e-4 s, θ = 1/2, alert 0.1 r_min, μ for grains and walls.
+// The paper's settings: h = 2e-4 s, θ = 1/2, alert 0.1 r_min, μ for grains and walls, and the
+// overlap slop a run derives from the default configuration: 1e-4 d̄ with d̄ = (d_min + d_max)/2.
 inline StepSettings paper_settings(double r_min, double mu) {
   StepSettings s;
   s.detection.alert = 0.1 * r_min;
+  s.law.overlap_slop = 1e-4 * 0.5 * (kDMin + kDMax);
   s.law.mu_grain = mu;
   s.law.mu_wall = mu;
   return s;

@@ -18,7 +18,7 @@ namespace {
 // The textbook NLGS sweep, written here from SPEC §2.2–2.4 without any of the solver's
 // machinery (schedule, packing, wall shortcuts): visit the contacts one by one in the visiting
 // order, compute the local velocity from the two bodies, the trial impulses
-// R* = R − W⁻¹(u + max(0, g/h)), project them (local_law.hpp), relax, and add the impulse
+// R* = R − W⁻¹(u + gap_term), project them (local_law.hpp), relax, and add the impulse
 // change to both bodies. The operations are written in the same order as contact.hpp states
 // them, so that the solver, whatever order it evaluates independent contacts in, must agree
 // with it bit for bit.
@@ -31,7 +31,8 @@ void reference_sweep(ContactProblem& p, const std::vector<std::uint32_t>& order,
     const double dvx = B.vx - A.vx, dvy = B.vy - A.vy;
     const double un = dvx * c.nx + dvy * c.ny;
     const double ut = dvy * c.nx - dvx * c.ny - c.ra * A.w - c.rb * B.w;
-    const double rn_trial = c.rn - (un + std::max(0.0, c.gap * inv_h)) * c.inv_w_nn;
+    const double rn_trial =
+        c.rn - (un + gap_term(c.gap, inv_h, p.overlap_recovery, p.overlap_slop)) * c.inv_w_nn;
     const double rt_trial = c.rt - ut * c.inv_w_tt;
     const LocalSolution s = project_coulomb(rn_trial, rt_trial, c.mu);
     const double rn = omega * s.rn + (1.0 - omega) * c.rn;

@@ -28,6 +28,7 @@ void write_problem(const Hdf5Location& file, const ContactProblem& p) {
   file.set_attribute("version", kVersion);
   file.set_attribute("h", p.h);
   file.set_attribute("overlap_recovery", p.overlap_recovery);
+  file.set_attribute("overlap_slop", p.overlap_slop);
   const Hdf5Location bodies = file.create_group("bodies");
   for (const auto& [name, field] : kBodyColumns) {
     std::vector<double> column;
@@ -96,9 +97,11 @@ ContactProblem read_contact_problem(const std::filesystem::path& path) {
         fmt::format("{} is not an unjam contact problem of version {}", path.string(), kVersion));
   ContactProblem p;
   p.h = file.double_attribute("h");
-  // Dumps written before overlap recovery have none: β = 0, the law they were solved with.
+  // Dumps written before overlap recovery (or its slop) have none: β = 0 (s = 0), the law they
+  // were solved with.
   if (file.has_attribute("overlap_recovery"))
     p.overlap_recovery = file.double_attribute("overlap_recovery");
+  if (file.has_attribute("overlap_slop")) p.overlap_slop = file.double_attribute("overlap_slop");
   p.bodies = read_bodies(file.open_group("bodies"));
   p.contacts = read_contact_table(file.open_group("contacts"));
   check_problem(path, p);

@@ -1,6 +1,7 @@
 // Dump of one step's contact problem (SPEC §2.4) to HDF5, so a hard step can be solved again in
 // a test or a benchmark. Layout (little-endian):
-//   /          attributes format = "unjam-contact-problem", version, h [s], overlap_recovery [-]
+//   /          attributes format = "unjam-contact-problem", version, h [s], overlap_recovery [-],
+//                         overlap_slop [m]
 //   /bodies    vx, vy [m/s], w [rad/s], inv_m [1/kg] (disks then walls)
 //   /contacts  every Contact field (contact_table_hdf5.hpp): frames, gaps, W blocks, μ, impulses
 // The round trip is bit-exact; the file is written atomically.
