@@ -141,9 +141,8 @@ def _ratio(value, paper):
 
 
 def _rate_reason(c):
-    preset = " (the quick preset's)" if c.base == "quick" else ""
     return (f"tilt rate {c.rate:g}°/step, {_ratio(c.rate, PAPER['rate']):g}× the paper's "
-            f"{PAPER['rate']:g}{preset}: the pile has that much less time to relax per degree, "
+            f"{PAPER['rate']:g}: the pile has that much less time to relax per degree, "
             "so more contacts sit at the Coulomb limit, the avalanche comes later and "
             "compaction per second is faster")
 

@@ -142,20 +142,19 @@ TEST(ConfigPresets, EmbeddedPresetsMatchTheFiles) {
 }
 
 // The quick pile keeps the paper's proportions: thickness ∝ N / L, so thickness / length is kept
-// when L ∝ √N: L_quick / L_paper = √(1000 / 4000) = 0.5 exactly.
+// when L ∝ √N: L_quick / L_paper = √(1000 / 4000) = 0.5 exactly. Everything else, the rate and
+// the time step included, is the paper's.
 TEST(ConfigPresets, QuickPresetIsASmallerPileOfTheSameShape) {
   const RunConfig quick = parse_config(*preset_toml("quick"), "quick.toml");
   const RunConfig paper = default_config();
   EXPECT_EQ(quick.pile.disks, 1000);
   EXPECT_EQ(quick.pile.box_length / paper.pile.box_length,
             std::sqrt(double(quick.pile.disks) / paper.pile.disks));
-  EXPECT_EQ(quick.protocol.rate_deg_per_step, 0.01);
-  EXPECT_EQ(quick.protocol.hold_steps, 2000);
-  RunConfig expected = paper;  // everything else is the paper's
+  EXPECT_EQ(quick.protocol.rate_deg_per_step, 0.001);
+  EXPECT_EQ(quick.h, 2e-4);
+  RunConfig expected = paper;
   expected.pile.disks = 1000;
   expected.pile.box_length = 60;
-  expected.protocol.rate_deg_per_step = 0.01;
-  expected.protocol.hold_steps = 2000;
   expect_same(quick, expected);
 }
 

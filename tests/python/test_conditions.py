@@ -97,7 +97,7 @@ class Conditions(unittest.TestCase):
                                                 "maximal density of critical contacts ν_c",
                                                 "a in σ_T/σ_N ≈ a tanθ (first loading)"]))
         self.assertIn("[19.5, 22.5]°", notes["avalanche angle θ_a"])
-        self.assertIn("10× the paper's 0.001 (the quick preset's)", notes["avalanche angle θ_a"])
+        self.assertIn("10× the paper's 0.001:", notes["avalanche angle θ_a"])
         self.assertIn("N = 1000 disks in L = 60 d", notes["avalanche angle θ_a"])
         self.assertIn("[6, 10] %", notes["maximal density of critical contacts ν_c"])
         self.assertIn("tilt rate 0.01°/step", notes["maximal density of critical contacts ν_c"])
