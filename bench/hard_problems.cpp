@@ -128,6 +128,17 @@ std::vector<Method> methods() {
   SolverSettings relaxed = backward;
   relaxed.relaxation = 1.2;
   m.push_back({"backward_w1.2", relaxed});
+  // NLGS, then MPRGP once a step needs more than `after` sweeps (mprgp.hpp); after 0: MPRGP
+  // from the warm start.
+  for (int after : {0, 50, 100}) {
+    SolverSettings hybrid = reference_nlgs();
+    hybrid.method = SolverMethod::hybrid;
+    hybrid.hybrid_after = after;
+    m.push_back({after == 0 ? "mprgp" : fmt::format("hybrid{}", after), hybrid});
+  }
+  SolverSettings hybrid_adaptive = adaptive;
+  hybrid_adaptive.method = SolverMethod::hybrid;
+  m.push_back({"hybrid100_adaptive", hybrid_adaptive});
   return m;
 }
 
@@ -151,43 +162,88 @@ Result solve_timed(const ContactProblem& problem, const SolverSettings& s, int r
   return r;
 }
 
-constexpr const char* kHeader =
+constexpr const char* kOldHeader =
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
     "ref_maxm_dv,ref_converged";
+constexpr const char* kHeader =
+    "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
+    "ref_maxm_dv,ref_converged,iterations,matvecs,mprgp_ms";
 
-int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats) {
+// A results file written before the MPRGP columns: its rows get iterations = matvecs = 0 and
+// mprgp_ms = 0 (the NLGS methods it holds did none).
+void upgrade_header(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line) || line != kOldHeader) return;
+  std::string text = std::string(kHeader) + "\n";
+  while (std::getline(in, line))
+    if (!line.empty()) text += line + ",0,0,0\n";
+  in.close();
+  std::ofstream(csv, std::ios::trunc) << text;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 == 1 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
+            const std::vector<std::string>& only) {
   std::vector<fs::path> files;
   for (const fs::path& d : dirs)
     for (const auto& e : fs::directory_iterator(d))
       if (e.path().extension() == ".h5") files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  if (fs::exists(csv)) upgrade_header(csv);
   const bool fresh = !fs::exists(csv);
   std::ofstream out(csv, std::ios::app);
   if (fresh) out << kHeader << '\n';
-  const std::vector<Method> ms = methods();
+  std::vector<Method> ms = methods();  // the first stays: the speed-ups are relative to it
+  if (!only.empty())
+    ms.erase(std::remove_if(ms.begin() + 1, ms.end(),
+                            [&](const Method& m) {
+                              return std::find(only.begin(), only.end(), m.name) == only.end();
+                            }),
+             ms.end());
   std::vector<double> total_ms(ms.size(), 0.0), total_sweeps(ms.size(), 0.0);
+  std::vector<double> total_iterations(ms.size(), 0.0), total_matvecs(ms.size(), 0.0);
+  std::vector<int> failed(ms.size(), 0);
+  std::vector<std::vector<double>> times(ms.size()), ratios(ms.size());
   for (const fs::path& f : files) {
     const ContactProblem p = read_contact_problem(f);
     for (std::size_t m = 0; m < ms.size(); ++m) {
       const Result r = solve_timed(p, ms[m].settings, repeats);
       const bool ref_ok = is_converged(r.reference, ms[m].settings.norm);
-      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{}\n",
+      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{},{:.3f}\n",
                          f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
                          r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
                          1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
-                         ref_ok);
+                         ref_ok, r.stats.iterations, r.stats.matvecs, 1e3 * r.stats.mprgp_seconds);
       total_ms[m] += r.ms;
       total_sweeps[m] += r.stats.sweeps;
-      fmt::print("{:34s} {:18s} {:6d} sweeps {:4d} checks {:9.2f} ms {}\n", f.filename().string(),
-                 ms[m].name, r.stats.sweeps, r.stats.checks, r.ms,
+      total_iterations[m] += r.stats.iterations;
+      total_matvecs[m] += r.stats.matvecs;
+      failed[m] += !(r.stats.converged && ref_ok);
+      times[m].push_back(r.ms);
+      ratios[m].push_back(times[0].back() / r.ms);
+      fmt::print("{:34s} {:18s} {:6d} sweeps {:4d} checks {:5d} it {:5d} Wx {:9.2f} ms {}\n",
+                 f.filename().string(), ms[m].name, r.stats.sweeps, r.stats.checks,
+                 r.stats.iterations, r.stats.matvecs, r.ms,
                  r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
     }
   }
-  fmt::print("\n{} problems; mean per problem:\n", files.size());
+  // Speed-up: total time of the first method over this one's; and the median of the per-problem
+  // ratios (robust to a neighbour's load slowing one solve).
+  fmt::print("\n{} problems; mean per problem (iterations and W products: MPRGP):\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
-    fmt::print("  {:18s} {:8.1f} sweeps {:9.2f} ms  speed-up {:5.2f}\n", ms[m].name,
-               total_sweeps[m] / files.size(), total_ms[m] / files.size(),
-               total_ms[0] / total_ms[m]);
+    fmt::print(
+        "  {:18s} {:8.1f} sweeps {:7.1f} it {:7.1f} Wx {:9.2f} ms (median {:7.2f})  speed-up "
+        "{:5.2f} (median {:5.2f})  not converged {}\n",
+        ms[m].name, total_sweeps[m] / files.size(), total_iterations[m] / files.size(),
+        total_matvecs[m] / files.size(), total_ms[m] / files.size(), median(times[m]),
+        total_ms[0] / total_ms[m], median(ratios[m]), failed[m]);
   return 0;
 }
 
@@ -215,7 +271,10 @@ int main(int argc, char** argv) {
   c->add_option("dirs", dirs, "directories of dumps")->required();
   c->add_option("--repeats", repeats, "solves of each problem per method (best is kept)");
   c->add_option("--machine", machine, "results file bench/results/<machine>_hard_problems.csv");
+  std::vector<std::string> only;
+  c->add_option("--only", only, "compare only these methods (and the first, nlgs_fixed10)")
+      ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults);
-  return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats);
+  return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats, only);
 }

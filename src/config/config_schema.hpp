@@ -59,6 +59,8 @@ inline constexpr NamedValue<CheckCadence> cadence_names[] = {{"adaptive", CheckC
 inline constexpr NamedValue<SweepOrder> order_names[] = {{"forward", SweepOrder::forward},
                                                          {"backward", SweepOrder::backward},
                                                          {"symmetric", SweepOrder::symmetric}};
+inline constexpr NamedValue<SolverMethod> method_names[] = {{"nlgs", SolverMethod::nlgs},
+                                                            {"hybrid", SolverMethod::hybrid}};
 inline constexpr NamedValue<CorrelationMethod> correlation_names[] = {
     {"disks", CorrelationMethod::disks},
     {"cells", CorrelationMethod::cells},
@@ -92,6 +94,7 @@ inline constexpr NamedValue<std::string_view> pile_start_names[] = {
 inline constexpr Choices<ConvergenceNorm> norm_choices{"convergence norm", norm_names};
 inline constexpr Choices<CheckCadence> cadence_choices{"check cadence", cadence_names};
 inline constexpr Choices<SweepOrder> order_choices{"sweep order", order_names};
+inline constexpr Choices<SolverMethod> method_choices{"solver method", method_names};
 inline constexpr Choices<CorrelationMethod> correlation_choices{"correlation method",
                                                                 correlation_names};
 inline constexpr Choices<SegmentKind> segment_kind_choices{"segment kind", segment_kind_names};
@@ -150,6 +153,11 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.field("shuffle", s.shuffle, any, "sweep the contacts in a seeded random order");
   v.field("shuffle_seed", s.shuffle_seed, non_negative, "seed of that order");
   v.field("strict", s.strict, any, "stop the run when a step reaches the sweep cap");
+  v.choice("method", s.method, method_choices,
+           "nlgs (sweeps alone) | hybrid (NLGS, then MPRGP conjugate gradients on a step still "
+           "unconverged after hybrid_after sweeps, then NLGS again if MPRGP fails)");
+  v.field("hybrid_after", s.hybrid_after, non_negative,
+          "hybrid: NLGS sweeps before MPRGP takes over; 0 = MPRGP from the warm start");
 }
 
 template <class V>

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "box.hpp"
+#include "convergence.hpp"
 #include "local_update.hpp"
 #include "rng.hpp"
 
@@ -192,48 +193,6 @@ std::int32_t require_immovable_walls(const ContactProblem& p) {
   return static_cast<std::int32_t>(n_disks);
 }
 
-// Sums of the norms (see convergence_norms), accumulated contact by contact in problem order.
-// With R⁻ the current impulse, R⁺ the local solution and the diagonal W block:
-class NormSums {
- public:
-  // R⁻ = (rn, rt), R⁺ = (rn_local, rt_local).
-  void add(double rn, double rt, double rn_local, double rt_local, double w_nn, double w_tt) {
-    const double mrn = 0.5 * (rn + rn_local), mrt = 0.5 * (rt + rt_local);
-    if (mrn == 0.0 && mrt == 0.0) return;
-    ++n_;
-    const double dun = w_nn * (rn_local - rn), dut = w_tt * (rt_local - rt);
-    const double du2 = dun * dun + dut * dut, r2 = mrn * mrn + mrt * mrt;
-    const double wrn0 = w_nn * rn, wrt0 = w_tt * rt, wrn1 = w_nn * rn_local, wrt1 = w_tt * rt_local;
-    wr2_ += 0.5 * (wrn0 * wrn0 + wrt0 * wrt0 + wrn1 * wrn1 + wrt1 * wrt1);
-    wrr_ += 0.5 * (rn * wrn0 + rt * wrt0 + rn_local * wrn1 + rt_local * wrt1);
-    du2_ += du2;
-    du2r2_ += du2 * r2;
-    rdu_ += mrn * dun + mrt * dut;
-    // The maxima of |ΔU| and |ΔU||R̄| are taken on the squares: √ is monotonic and correctly
-    // rounded, so √(max x) = max √x exactly, for one square root per check instead of two per
-    // contact.
-    max_du2_ = std::max(max_du2_, du2);
-    max_du2r2_ = std::max(max_du2r2_, du2 * r2);
-  }
-
-  ConvergenceNorms norms(double tol) const {
-    ConvergenceNorms norms;
-    norms.active = n_;
-    if (n_ == 0) return norms;
-    const double quad_wr = std::sqrt(wr2_ / n_), mean_wrr = wrr_ / n_;
-    norms.quad_dv = std::sqrt(du2_ / n_) / (quad_wr * tol);
-    norms.quad_dvr = std::sqrt(du2r2_ / n_) / (mean_wrr * tol);
-    norms.mean_dvor = rdu_ / (wrr_ * tol);
-    norms.maxm_dv = std::sqrt(max_du2_) / (quad_wr * tol);
-    norms.maxm_dvr = std::sqrt(max_du2r2_) / (mean_wrr * tol);
-    return norms;
-  }
-
- private:
-  double wr2_ = 0, wrr_ = 0, du2_ = 0, du2r2_ = 0, rdu_ = 0, max_du2_ = 0, max_du2r2_ = 0;
-  int n_ = 0;
-};
-
 // The check pass: the local solutions on the packets, then the sums in problem order (their
 // rounding depends on the order).
 template <int W>
@@ -354,6 +313,68 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   unpack<W>(ws, p, stats);
 }
 
+// The NLGS on packets of the widest width this processor runs (or the workspace's).
+SolveStats solve_nlgs(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
+                      SolverWorkspace& ws) {
+  SolveStats stats;
+  const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
+  if (lanes == 4) {
+    solve_packed<4>(p, s, n_disks, ws, stats);
+  } else if (lanes == 2) {
+    solve_packed<2>(p, s, n_disks, ws, stats);
+  } else {
+    throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
+  }
+  return stats;
+}
+
+// Adds the NLGS stats of the fallback to those of the first NLGS phase.
+void add_fallback(SolveStats& stats, const SolveStats& more) {
+  stats.sweeps += more.sweeps;
+  stats.checks += more.checks;
+  stats.converged = more.converged;
+  stats.norms = more.norms;
+  stats.open = more.open;
+  stats.stick = more.stick;
+  stats.slide = more.slide;
+  stats.sweep_seconds += more.sweep_seconds;
+  stats.check_seconds += more.check_seconds;
+}
+
+// SolverMethod::hybrid: NLGS for hybrid_after sweeps, then MPRGP from its impulses, then NLGS
+// again from MPRGP's impulses if the criterion does not hold on them. Each phase starts from the
+// free velocities and the impulses of the one before (the velocities are recomputed from them).
+SolveStats solve_hybrid(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
+                        SolverWorkspace& ws) {
+  ws.free_velocities = p.bodies;
+  SolverSettings first = s;
+  first.max_sweeps = std::min(s.hybrid_after, s.max_sweeps);
+  SolveStats stats = solve_nlgs(p, first, n_disks, ws);
+  if (stats.converged || stats.sweeps >= s.max_sweeps) return stats;
+  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
+  const auto t0 = Clock::now();
+  const MprgpStats m = solve_mprgp(p, {s.norm, s.tol, s.mprgp_max_iterations}, ws.mprgp);
+  stats.mprgp_seconds = seconds_since(t0);
+  stats.iterations = m.iterations;
+  stats.matvecs = m.matvecs;
+  stats.mprgp_converged = m.converged;
+  if (m.converged) {
+    stats.converged = true;
+    stats.norms = m.norms;
+    int counts[3] = {0, 0, 0};
+    for (const Contact& c : p.contacts) ++counts[static_cast<int>(c.status)];
+    stats.open = counts[0];
+    stats.stick = counts[1];
+    stats.slide = counts[2];
+    return stats;
+  }
+  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
+  SolverSettings rest = s;
+  rest.max_sweeps = s.max_sweeps - stats.sweeps;
+  add_fallback(stats, solve_nlgs(p, rest, n_disks, ws));
+  return stats;
+}
+
 }  // namespace
 
 bool is_converged(const ConvergenceNorms& n, ConvergenceNorm criterion) {
@@ -408,20 +429,14 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s) {
 }
 
 SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWorkspace& ws) {
-  SolveStats stats;
   const std::int32_t n_disks = require_immovable_walls(p);
   if (p.contacts.empty()) {
+    SolveStats stats;
     stats.converged = true;
     return stats;
   }
-  const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
-  if (lanes == 4) {
-    solve_packed<4>(p, s, n_disks, ws, stats);
-  } else if (lanes == 2) {
-    solve_packed<2>(p, s, n_disks, ws, stats);
-  } else {
-    throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
-  }
+  SolveStats stats = s.method == SolverMethod::hybrid ? solve_hybrid(p, s, n_disks, ws)
+                                                      : solve_nlgs(p, s, n_disks, ws);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

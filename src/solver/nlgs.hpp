@@ -15,10 +15,10 @@
 
 #include "contact_packet.hpp"
 #include "contact_problem.hpp"
+#include "convergence.hpp"
+#include "mprgp.hpp"
 
 namespace unjam {
-
-enum class ConvergenceNorm { quad, maxm, qm16 };
 
 // When the check pass runs (see CheckSchedule in nlgs.cpp): every `check_every` sweeps, or
 // after the first sweep and then when the norms' decrease predicts convergence.
@@ -33,6 +33,14 @@ enum class CheckCadence { fixed, adaptive };
 // (bench/hard_problems).
 enum class SweepOrder { forward, backward, symmetric };
 
+// The method of solve_contacts. nlgs: sweeps until the criterion holds (SPEC §2.4). hybrid: NLGS
+// for `hybrid_after` sweeps; a step not converged by then is hard, and its impulses go to MPRGP
+// (mprgp.hpp: the same exact Signorini–Coulomb law, solved as a sequence of bound-constrained
+// QPs by conjugate gradients, whose cost grows like the number of layers of the pile rather
+// than its square); if MPRGP does not meet the criterion, NLGS sweeps on from its impulses up
+// to max_sweeps. Either way the criterion is evaluated on the impulses returned.
+enum class SolverMethod { nlgs, hybrid };
+
 struct SolverSettings {
   ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
   double tol = 1.666e-4;                         // tolerance of the norms [-]
@@ -45,12 +53,9 @@ struct SolverSettings {
   bool shuffle = false;            // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;  // seed of that order
   bool strict = false;             // throw SolverNotConverged at the cap
-};
-
-// LMGC90's norms, already divided by tol: converged when below 1 (or 16.666).
-struct ConvergenceNorms {
-  double mean_dvor = 0, quad_dv = 0, quad_dvr = 0, maxm_dv = 0, maxm_dvr = 0;
-  int active = 0;  // n: contacts with R̄ ≠ 0
+  SolverMethod method = SolverMethod::nlgs;  // NLGS alone, or NLGS then MPRGP on hard steps
+  int hybrid_after = 100;                    // hybrid: NLGS sweeps before MPRGP takes over
+  int mprgp_max_iterations = 2000;           // hybrid: MPRGP iteration cap, then NLGS again
 };
 
 struct SolveStats {
@@ -59,8 +64,12 @@ struct SolveStats {
   bool converged = false;
   ConvergenceNorms norms;
   int open = 0, stick = 0, slide = 0;
-  double sweep_seconds = 0;  // time in updating sweeps
-  double check_seconds = 0;  // time in check passes
+  double sweep_seconds = 0;      // time in updating sweeps
+  double check_seconds = 0;      // time in check passes
+  int iterations = 0;            // hybrid: MPRGP iterations (0 when NLGS converged alone)
+  int matvecs = 0;               // hybrid: products by W (each costs about one sweep)
+  bool mprgp_converged = false;  // hybrid: MPRGP met the criterion (no NLGS after it)
+  double mprgp_seconds = 0;      // hybrid: time in MPRGP
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
@@ -88,22 +97,17 @@ struct SolverWorkspace {
   std::vector<std::uint32_t> sorted;       // visiting positions in schedule order
   std::vector<std::uint32_t> last;         // per body: level of the last contact touching it
   // The layout above (schedule and lanes) is kept while the contact pairs stay the same.
-  std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
-  std::size_t layout_bodies = 0;     // bodies of the last solve
-  int layout_lanes = 0;              // W of the layout; 0: none to reuse
+  std::vector<std::uint64_t> pairs;           // (a, b) of each contact of the last solve
+  std::size_t layout_bodies = 0;              // bodies of the last solve
+  int layout_lanes = 0;                       // W of the layout; 0: none to reuse
+  MprgpWorkspace mprgp;                       // hybrid: MPRGP's scratch memory
+  std::vector<BodyVelocity> free_velocities;  // hybrid: v_free, kept for MPRGP and the fallback
 };
 
 class SolverNotConverged : public std::runtime_error {
  public:
   explicit SolverNotConverged(const std::string& what) : std::runtime_error(what) {}
 };
-
-// "quad": |MeanDVoR|, QuadDV, QuadDVR < 1; "maxm": MaxmDV, MaxmDVR < 1; "qm16" (LMGC90's QM/16):
-// the quad norms < 1 and the max norms < 16.666.
-bool is_converged(const ConvergenceNorms& norms, ConvergenceNorm criterion);
-// The criterion's worst norm relative to its bound (16.666 for the max norms of qm16): below 1
-// when converged, up to rounding; 0 without active contacts. Guides the check cadence only.
-double criterion_ratio(const ConvergenceNorms& norms, ConvergenceNorm criterion);
 
 // One check pass: re-solves every contact without updating anything and evaluates the norms.
 ConvergenceNorms convergence_norms(const ContactProblem& problem, double tol);
