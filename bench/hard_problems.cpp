@@ -128,13 +128,21 @@ std::vector<Method> methods() {
   SolverSettings relaxed = backward;
   relaxed.relaxation = 1.2;
   m.push_back({"backward_w1.2", relaxed});
-  // NLGS, then MPRGP once a step needs more than `after` sweeps (mprgp.hpp); after 0: MPRGP
+  // NLGS, then APGD once a step needs more than `after` sweeps (apgd.hpp); after 0: APGD
   // from the warm start.
   for (int after : {0, 50, 100}) {
     SolverSettings hybrid = reference_nlgs();
     hybrid.method = SolverMethod::hybrid;
     hybrid.hybrid_after = after;
-    m.push_back({after == 0 ? "mprgp" : fmt::format("hybrid{}", after), hybrid});
+    m.push_back({after == 0 ? "apgd" : fmt::format("hybrid{}", after), hybrid});
+  }
+  for (int after : {0, 50, 100}) {
+    SolverSettings momentum = reference_nlgs();
+    momentum.momentum_after = after;
+    m.push_back({fmt::format("momentum{}", after), momentum});
+    SolverSettings momentum_backward = backward;
+    momentum_backward.momentum_after = after;
+    m.push_back({fmt::format("momentum{}_backward", after), momentum_backward});
   }
   SolverSettings hybrid_adaptive = adaptive;
   hybrid_adaptive.method = SolverMethod::hybrid;
@@ -167,10 +175,10 @@ constexpr const char* kOldHeader =
     "ref_maxm_dv,ref_converged";
 constexpr const char* kHeader =
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
-    "ref_maxm_dv,ref_converged,iterations,matvecs,mprgp_ms";
+    "ref_maxm_dv,ref_converged,iterations,matvecs,apgd_ms";
 
-// A results file written before the MPRGP columns: its rows get iterations = matvecs = 0 and
-// mprgp_ms = 0 (the NLGS methods it holds did none).
+// A results file written before the APGD columns: its rows get iterations = matvecs = 0 and
+// apgd_ms = 0 (the NLGS methods it holds did none).
 void upgrade_header(const fs::path& csv) {
   std::ifstream in(csv);
   std::string line;
@@ -220,7 +228,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
                          f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
                          r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
                          1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
-                         ref_ok, r.stats.iterations, r.stats.matvecs, 1e3 * r.stats.mprgp_seconds);
+                         ref_ok, r.stats.iterations, r.stats.matvecs, 1e3 * r.stats.apgd_seconds);
       total_ms[m] += r.ms;
       total_sweeps[m] += r.stats.sweeps;
       total_iterations[m] += r.stats.iterations;
@@ -236,7 +244,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
   }
   // Speed-up: total time of the first method over this one's; and the median of the per-problem
   // ratios (robust to a neighbour's load slowing one solve).
-  fmt::print("\n{} problems; mean per problem (iterations and W products: MPRGP):\n", files.size());
+  fmt::print("\n{} problems; mean per problem (iterations and W products: APGD):\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
     fmt::print(
         "  {:18s} {:8.1f} sweeps {:7.1f} it {:7.1f} Wx {:9.2f} ms (median {:7.2f})  speed-up "

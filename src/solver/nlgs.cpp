@@ -272,6 +272,78 @@ bool backward_sweep(SweepOrder order, int sweep) {
   return order == SweepOrder::backward || (order == SweepOrder::symmetric && sweep % 2 == 1);
 }
 
+// Nesterov's momentum on the NLGS sweep (SolverSettings::momentum_after): the sweep plays the
+// part of the projected gradient step of APGD (apgd.hpp), R_{k+1} = sweep(Z_k), and
+// Z_{k+1} = R_{k+1} + β_k (R_{k+1} − R_k), β_k = (θ_k − 1)/θ_{k+1}. The velocities are affine in
+// the impulses, v = v_free + M⁻¹ Hᵀ R, so they are extrapolated with the same β and stay
+// consistent (up to rounding) without a product by W. Restarted (θ = 1, Z = R) when the sweep
+// turns against the last step, (Z_k − R_{k+1})·(R_{k+1} − R_k) > 0, or the check's ratio rises.
+template <int W>
+class Momentum {
+ public:
+  // Before sweep k: Z from R (the packets and bodies as the last sweep left them).
+  void extrapolate(ContactPacket<W>* packets, std::size_t count, std::vector<BodyVelocity>& bodies,
+                   std::int32_t n_disks) {
+    if (prev_rn_.size() != W * count) {
+      prev_rn_.assign(W * count, 0.0);
+      prev_rt_.assign(W * count, 0.0);
+      z_rn_.assign(W * count, 0.0);
+      z_rt_.assign(W * count, 0.0);
+      has_prev_ = false;
+    }
+    if (has_prev_) {
+      double turn = 0.0;
+      for (std::size_t q = 0; q < count; ++q)
+        for (int l = 0; l < W; ++l) {
+          const std::size_t i = W * q + l;
+          const double rn = packets[q].rn[l], rt = packets[q].rt[l];
+          turn += (z_rn_[i] - rn) * (rn - prev_rn_[i]) + (z_rt_[i] - rt) * (rt - prev_rt_[i]);
+        }
+      if (turn > 0.0) restart();
+    }
+    const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta_ * theta_));
+    const double beta = has_prev_ ? (theta_ - 1.0) / theta_next : 0.0;
+    theta_ = has_prev_ ? theta_next : 1.0;
+    for (std::size_t q = 0; q < count; ++q)
+      for (int l = 0; l < W; ++l) {
+        const std::size_t i = W * q + l;
+        const double rn = packets[q].rn[l], rt = packets[q].rt[l];
+        const double zn = rn + beta * (rn - prev_rn_[i]), zt = rt + beta * (rt - prev_rt_[i]);
+        prev_rn_[i] = rn;
+        prev_rt_[i] = rt;
+        packets[q].rn[l] = z_rn_[i] = zn;
+        packets[q].rt[l] = z_rt_[i] = zt;
+      }
+    prev_bodies_.resize(n_disks);
+    for (std::int32_t b = 0; b < n_disks; ++b) {
+      BodyVelocity& v = bodies[b];
+      const BodyVelocity old = has_prev_ ? prev_bodies_[b] : v;
+      prev_bodies_[b] = v;
+      v.vx += beta * (v.vx - old.vx);
+      v.vy += beta * (v.vy - old.vy);
+      v.w += beta * (v.w - old.w);
+    }
+    has_prev_ = true;
+  }
+  void restart() {
+    theta_ = 1.0;
+    has_prev_ = false;
+    ++restarts;
+  }
+  // After a check: restart if the ratio rose.
+  void checked(double ratio) {
+    if (ratio > last_ratio_) restart();
+    last_ratio_ = ratio;
+  }
+  int restarts = 0;
+
+ private:
+  std::vector<double> prev_rn_, prev_rt_, z_rn_, z_rt_;
+  std::vector<BodyVelocity> prev_bodies_;
+  double theta_ = 1.0, last_ratio_ = 1e300;
+  bool has_prev_ = false;
+};
+
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
 void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
@@ -291,6 +363,7 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
   }
   CheckSchedule cadence(s);
+  Momentum<W> momentum;
   for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
     const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
@@ -299,6 +372,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
         scramble<W>(p, s, n_disks, stats.sweeps, ws, stats);
         packed = packets<W>(ws).data();
       }
+      if (s.momentum_after >= 0 && stats.sweeps >= s.momentum_after)
+        momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
     }
@@ -308,9 +383,12 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
     if ((stats.converged = is_converged(stats.norms, s.norm))) break;
+    if (s.momentum_after >= 0 && stats.sweeps >= s.momentum_after)
+      momentum.checked(criterion_ratio(stats.norms, s.norm));
     wait = cadence.next_wait(stats.sweeps, criterion_ratio(stats.norms, s.norm));
   }
   unpack<W>(ws, p, stats);
+  stats.restarts += momentum.restarts;
 }
 
 // The NLGS on packets of the widest width this processor runs (or the workspace's).
@@ -341,8 +419,8 @@ void add_fallback(SolveStats& stats, const SolveStats& more) {
   stats.check_seconds += more.check_seconds;
 }
 
-// SolverMethod::hybrid: NLGS for hybrid_after sweeps, then MPRGP from its impulses, then NLGS
-// again from MPRGP's impulses if the criterion does not hold on them. Each phase starts from the
+// SolverMethod::hybrid: NLGS for hybrid_after sweeps, then APGD from its impulses, then NLGS
+// again from APGD's impulses if the criterion does not hold on them. Each phase starts from the
 // free velocities and the impulses of the one before (the velocities are recomputed from them).
 SolveStats solve_hybrid(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
                         SolverWorkspace& ws) {
@@ -353,11 +431,12 @@ SolveStats solve_hybrid(ContactProblem& p, const SolverSettings& s, std::int32_t
   if (stats.converged || stats.sweeps >= s.max_sweeps) return stats;
   std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
   const auto t0 = Clock::now();
-  const MprgpStats m = solve_mprgp(p, {s.norm, s.tol, s.mprgp_max_iterations}, ws.mprgp);
-  stats.mprgp_seconds = seconds_since(t0);
+  const ApgdStats m = solve_apgd(p, {s.norm, s.tol, s.apgd_max_iterations}, ws.apgd);
+  stats.apgd_seconds = seconds_since(t0);
   stats.iterations = m.iterations;
   stats.matvecs = m.matvecs;
-  stats.mprgp_converged = m.converged;
+  stats.restarts = m.restarts;
+  stats.apgd_converged = m.converged;
   if (m.converged) {
     stats.converged = true;
     stats.norms = m.norms;

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "apgd.hpp"
 #include "contact_packet.hpp"
 #include "contact_problem.hpp"
 #include "convergence.hpp"
-#include "mprgp.hpp"
 
 namespace unjam {
 
@@ -34,10 +34,10 @@ enum class CheckCadence { fixed, adaptive };
 enum class SweepOrder { forward, backward, symmetric };
 
 // The method of solve_contacts. nlgs: sweeps until the criterion holds (SPEC §2.4). hybrid: NLGS
-// for `hybrid_after` sweeps; a step not converged by then is hard, and its impulses go to MPRGP
-// (mprgp.hpp: the same exact Signorini–Coulomb law, solved as a sequence of bound-constrained
+// for `hybrid_after` sweeps; a step not converged by then is hard, and its impulses go to APGD
+// (apgd.hpp: the same exact Signorini–Coulomb law, solved as a sequence of bound-constrained
 // QPs by conjugate gradients, whose cost grows like the number of layers of the pile rather
-// than its square); if MPRGP does not meet the criterion, NLGS sweeps on from its impulses up
+// than its square); if APGD does not meet the criterion, NLGS sweeps on from its impulses up
 // to max_sweeps. Either way the criterion is evaluated on the impulses returned.
 enum class SolverMethod { nlgs, hybrid };
 
@@ -53,9 +53,11 @@ struct SolverSettings {
   bool shuffle = false;            // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;  // seed of that order
   bool strict = false;             // throw SolverNotConverged at the cap
-  SolverMethod method = SolverMethod::nlgs;  // NLGS alone, or NLGS then MPRGP on hard steps
-  int hybrid_after = 100;                    // hybrid: NLGS sweeps before MPRGP takes over
-  int mprgp_max_iterations = 2000;           // hybrid: MPRGP iteration cap, then NLGS again
+  SolverMethod method = SolverMethod::nlgs;  // NLGS alone, or NLGS then APGD on hard steps
+  int hybrid_after = 100;                    // hybrid: NLGS sweeps before APGD takes over
+  int apgd_max_iterations = 2000;
+  int momentum_after = -1;  // Nesterov momentum on the sweeps from this sweep on (−1: never) //
+                            // hybrid: APGD iteration cap, then NLGS again
 };
 
 struct SolveStats {
@@ -64,12 +66,13 @@ struct SolveStats {
   bool converged = false;
   ConvergenceNorms norms;
   int open = 0, stick = 0, slide = 0;
-  double sweep_seconds = 0;      // time in updating sweeps
-  double check_seconds = 0;      // time in check passes
-  int iterations = 0;            // hybrid: MPRGP iterations (0 when NLGS converged alone)
-  int matvecs = 0;               // hybrid: products by W (each costs about one sweep)
-  bool mprgp_converged = false;  // hybrid: MPRGP met the criterion (no NLGS after it)
-  double mprgp_seconds = 0;      // hybrid: time in MPRGP
+  double sweep_seconds = 0;     // time in updating sweeps
+  double check_seconds = 0;     // time in check passes
+  int iterations = 0;           // hybrid: APGD iterations (0 when NLGS converged alone)
+  int matvecs = 0;              // hybrid: products by W (each costs about one sweep)
+  int restarts = 0;             // hybrid: APGD momentum restarts
+  bool apgd_converged = false;  // hybrid: APGD met the criterion (no NLGS after it)
+  double apgd_seconds = 0;      // hybrid: time in APGD
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
@@ -100,8 +103,8 @@ struct SolverWorkspace {
   std::vector<std::uint64_t> pairs;           // (a, b) of each contact of the last solve
   std::size_t layout_bodies = 0;              // bodies of the last solve
   int layout_lanes = 0;                       // W of the layout; 0: none to reuse
-  MprgpWorkspace mprgp;                       // hybrid: MPRGP's scratch memory
-  std::vector<BodyVelocity> free_velocities;  // hybrid: v_free, kept for MPRGP and the fallback
+  ApgdWorkspace apgd;                         // hybrid: APGD's scratch memory
+  std::vector<BodyVelocity> free_velocities;  // hybrid: v_free, kept for APGD and the fallback
 };
 
 class SolverNotConverged : public std::runtime_error {
