@@ -128,25 +128,20 @@ std::vector<Method> methods() {
   SolverSettings relaxed = backward;
   relaxed.relaxation = 1.2;
   m.push_back({"backward_w1.2", relaxed});
-  // NLGS, then APGD once a step needs more than `after` sweeps (apgd.hpp); after 0: APGD
-  // from the warm start.
-  for (int after : {0, 50, 100}) {
-    SolverSettings hybrid = reference_nlgs();
-    hybrid.method = SolverMethod::hybrid;
-    hybrid.hybrid_after = after;
-    m.push_back({after == 0 ? "apgd" : fmt::format("hybrid{}", after), hybrid});
+  // Nesterov's momentum on the sweeps (SolverMethod::accelerated) from sweep `after` on.
+  for (int after : {0, 10, 50}) {
+    SolverSettings accelerated = reference_nlgs();
+    accelerated.method = SolverMethod::accelerated;
+    accelerated.accelerate_after = after;
+    m.push_back({fmt::format("accelerated{}", after), accelerated});
   }
-  for (int after : {0, 50, 100}) {
-    SolverSettings momentum = reference_nlgs();
-    momentum.momentum_after = after;
-    m.push_back({fmt::format("momentum{}", after), momentum});
-    SolverSettings momentum_backward = backward;
-    momentum_backward.momentum_after = after;
-    m.push_back({fmt::format("momentum{}_backward", after), momentum_backward});
-  }
-  SolverSettings hybrid_adaptive = adaptive;
-  hybrid_adaptive.method = SolverMethod::hybrid;
-  m.push_back({"hybrid100_adaptive", hybrid_adaptive});
+  SolverSettings accelerated_backward = reference_nlgs();
+  accelerated_backward.method = SolverMethod::accelerated;
+  accelerated_backward.order = SweepOrder::backward;
+  m.push_back({"accelerated10_backward", accelerated_backward});
+  SolverSettings accelerated_adaptive = adaptive;
+  accelerated_adaptive.method = SolverMethod::accelerated;
+  m.push_back({"accelerated10_adaptive", accelerated_adaptive});
   return m;
 }
 
@@ -175,17 +170,17 @@ constexpr const char* kOldHeader =
     "ref_maxm_dv,ref_converged";
 constexpr const char* kHeader =
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
-    "ref_maxm_dv,ref_converged,iterations,matvecs,apgd_ms";
+    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts";
 
-// A results file written before the APGD columns: its rows get iterations = matvecs = 0 and
-// apgd_ms = 0 (the NLGS methods it holds did none).
+// A results file written before the columns of the accelerated method: its rows get
+// accelerated_sweeps = restarts = 0 (the plain NLGS methods it holds did none).
 void upgrade_header(const fs::path& csv) {
   std::ifstream in(csv);
   std::string line;
   if (!std::getline(in, line) || line != kOldHeader) return;
   std::string text = std::string(kHeader) + "\n";
   while (std::getline(in, line))
-    if (!line.empty()) text += line + ",0,0,0\n";
+    if (!line.empty()) text += line + ",0,0\n";
   in.close();
   std::ofstream(csv, std::ios::trunc) << text;
 }
@@ -216,7 +211,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
                             }),
              ms.end());
   std::vector<double> total_ms(ms.size(), 0.0), total_sweeps(ms.size(), 0.0);
-  std::vector<double> total_iterations(ms.size(), 0.0), total_matvecs(ms.size(), 0.0);
+  std::vector<double> total_accelerated(ms.size(), 0.0), total_checks(ms.size(), 0.0);
   std::vector<int> failed(ms.size(), 0);
   std::vector<std::vector<double>> times(ms.size()), ratios(ms.size());
   for (const fs::path& f : files) {
@@ -224,22 +219,24 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
     for (std::size_t m = 0; m < ms.size(); ++m) {
       const Result r = solve_timed(p, ms[m].settings, repeats);
       const bool ref_ok = is_converged(r.reference, ms[m].settings.norm);
-      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{},{:.3f}\n",
+      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{}\n",
                          f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
                          r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
                          1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
-                         ref_ok, r.stats.iterations, r.stats.matvecs, 1e3 * r.stats.apgd_seconds);
+                         ref_ok, r.stats.accelerated_sweeps, r.stats.restarts);
       total_ms[m] += r.ms;
       total_sweeps[m] += r.stats.sweeps;
-      total_iterations[m] += r.stats.iterations;
-      total_matvecs[m] += r.stats.matvecs;
+      total_accelerated[m] += r.stats.accelerated_sweeps;
+      total_checks[m] += r.stats.checks;
       failed[m] += !(r.stats.converged && ref_ok);
       times[m].push_back(r.ms);
       ratios[m].push_back(times[0].back() / r.ms);
-      fmt::print("{:34s} {:18s} {:6d} sweeps {:4d} checks {:5d} it {:5d} Wx {:9.2f} ms {}\n",
-                 f.filename().string(), ms[m].name, r.stats.sweeps, r.stats.checks,
-                 r.stats.iterations, r.stats.matvecs, r.ms,
-                 r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
+      fmt::print(
+          "{:34s} {:22s} {:6d} sweeps {:4d} checks {:5d} accelerated {:3d} restarts "
+          "{:9.2f} ms {}\n",
+          f.filename().string(), ms[m].name, r.stats.sweeps, r.stats.checks,
+          r.stats.accelerated_sweeps, r.stats.restarts, r.ms,
+          r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
     }
   }
   // Speed-up: total time of the first method over this one's; and the median of the per-problem
@@ -247,10 +244,10 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
   fmt::print("\n{} problems; mean per problem (iterations and W products: APGD):\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
     fmt::print(
-        "  {:18s} {:8.1f} sweeps {:7.1f} it {:7.1f} Wx {:9.2f} ms (median {:7.2f})  speed-up "
-        "{:5.2f} (median {:5.2f})  not converged {}\n",
-        ms[m].name, total_sweeps[m] / files.size(), total_iterations[m] / files.size(),
-        total_matvecs[m] / files.size(), total_ms[m] / files.size(), median(times[m]),
+        "  {:22s} {:7.1f} sweeps {:6.1f} checks {:7.1f} accelerated {:8.2f} ms (median {:7.2f})  "
+        "speed-up {:5.2f} (median {:5.2f})  not converged {}\n",
+        ms[m].name, total_sweeps[m] / files.size(), total_checks[m] / files.size(),
+        total_accelerated[m] / files.size(), total_ms[m] / files.size(), median(times[m]),
         total_ms[0] / total_ms[m], median(ratios[m]), failed[m]);
   return 0;
 }

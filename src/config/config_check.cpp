@@ -113,10 +113,12 @@ void check_relations(const RunConfig& c, std::vector<ConfigIssue>& issues) {
                       "must be >= solver.check_every (" + std::to_string(s.check_every) + ")",
                       "solver.check_every",
                       "must be <= solver.max_sweeps (" + std::to_string(s.max_sweeps) + ")"});
-  if (s.method == SolverMethod::hybrid && s.hybrid_after >= s.max_sweeps)
-    issues.push_back(
-        {"solver.hybrid_after", "must be < solver.max_sweeps (" + std::to_string(s.max_sweeps) +
-                                    ") with method = \"hybrid\", or MPRGP never runs"});
+  if (s.method == SolverMethod::accelerated && s.order == SweepOrder::symmetric)
+    issues.push_back({"solver.method",
+                      "\"accelerated\" needs solver.order = \"forward\" or \"backward\"",
+                      "solver.order",
+                      "must not be \"symmetric\" with solver.method = "
+                      "\"accelerated\" (the momentum diverges between half-sweeps)"});
   const DetectorSettings& d = c.detector;
   if (d.rest_energy >= d.avalanche_energy)
     issues.push_back(

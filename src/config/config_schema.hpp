@@ -59,8 +59,8 @@ inline constexpr NamedValue<CheckCadence> cadence_names[] = {{"adaptive", CheckC
 inline constexpr NamedValue<SweepOrder> order_names[] = {{"forward", SweepOrder::forward},
                                                          {"backward", SweepOrder::backward},
                                                          {"symmetric", SweepOrder::symmetric}};
-inline constexpr NamedValue<SolverMethod> method_names[] = {{"nlgs", SolverMethod::nlgs},
-                                                            {"hybrid", SolverMethod::hybrid}};
+inline constexpr NamedValue<SolverMethod> method_names[] = {
+    {"nlgs", SolverMethod::nlgs}, {"accelerated", SolverMethod::accelerated}};
 inline constexpr NamedValue<CorrelationMethod> correlation_names[] = {
     {"disks", CorrelationMethod::disks},
     {"cells", CorrelationMethod::cells},
@@ -154,10 +154,11 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.field("shuffle_seed", s.shuffle_seed, non_negative, "seed of that order");
   v.field("strict", s.strict, any, "stop the run when a step reaches the sweep cap");
   v.choice("method", s.method, method_choices,
-           "nlgs (sweeps alone) | hybrid (NLGS, then MPRGP conjugate gradients on a step still "
-           "unconverged after hybrid_after sweeps, then NLGS again if MPRGP fails)");
-  v.field("hybrid_after", s.hybrid_after, non_negative,
-          "hybrid: NLGS sweeps before MPRGP takes over; 0 = MPRGP from the warm start");
+           "nlgs (plain sweeps) | accelerated (the same sweeps with Nesterov momentum between "
+           "them from sweep accelerate_after of a step on: a hard step in about a fifth of the "
+           "sweeps; same law and criterion)");
+  v.field("accelerate_after", s.accelerate_after, non_negative,
+          "accelerated: plain sweeps of a step before the momentum starts");
 }
 
 template <class V>

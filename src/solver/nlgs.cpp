@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -272,77 +273,109 @@ bool backward_sweep(SweepOrder order, int sweep) {
   return order == SweepOrder::backward || (order == SweepOrder::symmetric && sweep % 2 == 1);
 }
 
-// Nesterov's momentum on the NLGS sweep (SolverSettings::momentum_after): the sweep plays the
-// part of the projected gradient step of APGD (apgd.hpp), R_{k+1} = sweep(Z_k), and
-// Z_{k+1} = R_{k+1} + β_k (R_{k+1} − R_k), β_k = (θ_k − 1)/θ_{k+1}. The velocities are affine in
-// the impulses, v = v_free + M⁻¹ Hᵀ R, so they are extrapolated with the same β and stay
-// consistent (up to rounding) without a product by W. Restarted (θ = 1, Z = R) when the sweep
-// turns against the last step, (Z_k − R_{k+1})·(R_{k+1} − R_k) > 0, or the check's ratio rises.
+// Nesterov's momentum on the sweeps (SolverMethod::accelerated).
+//   Derivation. With the friction thresholds frozen, a Gauss–Seidel sweep is a descent step of
+// the convex QP ½ Rᵀ W R + qᵀ R on the box R_n ≥ 0, |R_t| ≤ μ R_n, like the projected
+// gradient step of APGD (Heyn et al. 2013) or FISTA; the NLGS's law is that sweep with the
+// thresholds following R_n. Nesterov's extrapolation between two steps,
+//     R_{k+1} = sweep(Z_k),  θ_{k+1} = (1 + √(1 + 4θ_k²))/2,
+//     Z_{k+1} = R_{k+1} + (θ_k − 1)/θ_{k+1} (R_{k+1} − R_k),
+// needs about √κ steps where the plain step needs about κ (κ the condition number of the
+// Jacobi-scaled W, which grows like the square of the number of layers). The fixed points are
+// the NLGS's: Z = R there. The velocities are affine in the impulses, v = v_free + M⁻¹ Hᵀ R, so
+// they are extrapolated with the same β and stay consistent without a product by W (up to
+// rounding: solve_packed recomputes them exactly before returning).
+//   Restart (θ = 1, Z = R): the law is not the gradient of a function, and without restarts the
+// momentum diverges on every hard problem. The check's ratio (criterion_ratio) is the only
+// residual at hand; the momentum restarts when it rose by more than kRestartRise since the
+// previous check, so checks stay at most check_every sweeps apart while it runs.
+//   Measured on the 56 hard problems of bench/hard_problems (a check every 10 sweeps; mean
+// sweeps, NLGS 1216): restart on any rise 301, on a rise > 20 % 243, > 50 % 319; restart when
+// the change a sweep makes grows (O'Donoghue & Candès' gradient test, per sweep): 392 on 5 of
+// them (restarts too often); a check every 5 sweeps 255, every 20 364; β capped at 0.9 262;
+// backward sweeps 236; symmetric ones diverge (the two half-sweeps are not one descent step);
+// over-relaxation ω = 1.2 diverges on 5. Rejected: APGD itself (the Jacobi step from the NLGS's
+// impulses after 100 sweeps, 1/λ_max step by power iterations): 254 iterations, but a product by
+// W matrix-free costs 2.7 sweeps (1.2× faster than NLGS on 5 problems); MPRGP (Dostál) on the
+// Tresca QP with s = μ R_n in an outer loop: thousands of contacts sit near a bound, so nearly
+// every CG step was cut short (expansion steps), 660 iterations and 1400 products, 7× slower.
+constexpr double kRestartRise = 1.2;
+
 template <int W>
 class Momentum {
  public:
-  // Before sweep k: Z from R (the packets and bodies as the last sweep left them).
+  Momentum(std::vector<double>& impulses, std::vector<BodyVelocity>& bodies)
+      : prev_(impulses), prev_bodies_(bodies) {}
+
+  // Before a sweep: Z_k from R_k (the packets and bodies as the last sweep left them) and R_{k−1}.
   void extrapolate(ContactPacket<W>* packets, std::size_t count, std::vector<BodyVelocity>& bodies,
                    std::int32_t n_disks) {
-    if (prev_rn_.size() != W * count) {
-      prev_rn_.assign(W * count, 0.0);
-      prev_rt_.assign(W * count, 0.0);
-      z_rn_.assign(W * count, 0.0);
-      z_rt_.assign(W * count, 0.0);
-      has_prev_ = false;
-    }
-    if (has_prev_) {
-      double turn = 0.0;
+    if (!has_prev_) {  // θ = 1: Z = R, recorded
+      prev_.resize(2 * W * count);
+      prev_bodies_.assign(bodies.begin(), bodies.begin() + n_disks);
       for (std::size_t q = 0; q < count; ++q)
         for (int l = 0; l < W; ++l) {
-          const std::size_t i = W * q + l;
-          const double rn = packets[q].rn[l], rt = packets[q].rt[l];
-          turn += (z_rn_[i] - rn) * (rn - prev_rn_[i]) + (z_rt_[i] - rt) * (rt - prev_rt_[i]);
+          prev_[2 * W * q + l] = packets[q].rn[l];
+          prev_[2 * W * q + W + l] = packets[q].rt[l];
         }
-      if (turn > 0.0) restart();
+      theta_ = 1.0;
+      has_prev_ = true;
+      return;
     }
     const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta_ * theta_));
-    const double beta = has_prev_ ? (theta_ - 1.0) / theta_next : 0.0;
-    theta_ = has_prev_ ? theta_next : 1.0;
-    for (std::size_t q = 0; q < count; ++q)
+    const double beta = (theta_ - 1.0) / theta_next;
+    theta_ = theta_next;
+    for (std::size_t q = 0; q < count; ++q) {
+      ContactPacket<W>& c = packets[q];
+      double* prev = &prev_[2 * W * q];
       for (int l = 0; l < W; ++l) {
-        const std::size_t i = W * q + l;
-        const double rn = packets[q].rn[l], rt = packets[q].rt[l];
-        const double zn = rn + beta * (rn - prev_rn_[i]), zt = rt + beta * (rt - prev_rt_[i]);
-        prev_rn_[i] = rn;
-        prev_rt_[i] = rt;
-        packets[q].rn[l] = z_rn_[i] = zn;
-        packets[q].rt[l] = z_rt_[i] = zt;
+        const double rn = c.rn[l], rt = c.rt[l];
+        c.rn[l] = rn + beta * (rn - prev[l]);
+        c.rt[l] = rt + beta * (rt - prev[W + l]);
+        prev[l] = rn;
+        prev[W + l] = rt;
       }
-    prev_bodies_.resize(n_disks);
+    }
     for (std::int32_t b = 0; b < n_disks; ++b) {
       BodyVelocity& v = bodies[b];
-      const BodyVelocity old = has_prev_ ? prev_bodies_[b] : v;
-      prev_bodies_[b] = v;
-      v.vx += beta * (v.vx - old.vx);
-      v.vy += beta * (v.vy - old.vy);
-      v.w += beta * (v.w - old.w);
+      BodyVelocity& old = prev_bodies_[b];
+      const BodyVelocity now = v;
+      v.vx += beta * (now.vx - old.vx);
+      v.vy += beta * (now.vy - old.vy);
+      v.w += beta * (now.w - old.w);
+      old = now;
     }
-    has_prev_ = true;
   }
-  void restart() {
-    theta_ = 1.0;
-    has_prev_ = false;
-    ++restarts;
-  }
-  // After a check: restart if the ratio rose.
+
+  void reset() { has_prev_ = false; }
+
+  // After a check that failed with this ratio.
   void checked(double ratio) {
-    if (ratio > last_ratio_) restart();
+    if (ratio > kRestartRise * last_ratio_) {
+      has_prev_ = false;
+      ++restarts;
+    }
     last_ratio_ = ratio;
   }
+
   int restarts = 0;
 
  private:
-  std::vector<double> prev_rn_, prev_rt_, z_rn_, z_rt_;
-  std::vector<BodyVelocity> prev_bodies_;
-  double theta_ = 1.0, last_ratio_ = 1e300;
+  std::vector<double>& prev_;               // R_{k−1}: per packet W R_n, then W R_t
+  std::vector<BodyVelocity>& prev_bodies_;  // v(R_{k−1}) of the disks
+  double theta_ = 1.0, last_ratio_ = std::numeric_limits<double>::infinity();
   bool has_prev_ = false;
 };
+
+// Velocities recomputed from the impulses, v = v_free + M⁻¹ H R (packet order, as the warm
+// start), after accelerated sweeps: the extrapolations leave them consistent only up to
+// rounding.
+template <int W>
+void recompute_velocities(ContactProblem& p, const SolverWorkspace& ws) {
+  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
+  apply_packet_impulses<W>(packets<W>(const_cast<SolverWorkspace&>(ws)).data(), ws.packet_count,
+                           p.bodies.data());
+}
 
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
@@ -355,6 +388,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   }
   pack<W>(p, n_disks, ws);
   ContactPacket<W>* packed = packets<W>(ws).data();
+  const bool accelerated = s.method == SolverMethod::accelerated;
+  if (accelerated) ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
   // The warm start in packet order adds each body's contributions in the order of its contacts
   // in the visiting order; without shuffle that is the problem order, as the scalar loop.
   if (s.shuffle) {
@@ -363,7 +398,12 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
   }
   CheckSchedule cadence(s);
-  Momentum<W> momentum;
+  Momentum<W> momentum(ws.momentum_impulses, ws.momentum_bodies);
+  bool exact_velocities = true;  // v = v_free + M⁻¹ H R as the sweeps keep it
+  const auto accelerating = [&] {
+    return accelerated && stats.sweeps >= s.accelerate_after &&
+           stats.accelerated_sweeps < s.accelerate_sweeps;
+  };
   for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
     const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
@@ -371,24 +411,40 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
       if (s.scramble_every > 0 && stats.sweeps > 0 && stats.sweeps % s.scramble_every == 0) {
         scramble<W>(p, s, n_disks, stats.sweeps, ws, stats);
         packed = packets<W>(ws).data();
+        momentum.reset();  // its R_{k−1} is by lane of the old layout
       }
-      if (s.momentum_after >= 0 && stats.sweeps >= s.momentum_after)
+      if (accelerating()) {
         momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
+        ++stats.accelerated_sweeps;
+        exact_velocities = false;
+      }
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
     }
     const auto t1 = Clock::now();
     stats.norms = check<W>(p, ws, s.tol);
     ++stats.checks;
+    stats.converged = is_converged(stats.norms, s.norm);
+    if (stats.converged && !exact_velocities) {  // the criterion again, on exact velocities
+      recompute_velocities<W>(p, ws);
+      exact_velocities = true;
+      stats.norms = check<W>(p, ws, s.tol);
+      ++stats.checks;
+      stats.converged = is_converged(stats.norms, s.norm);
+    }
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
-    if ((stats.converged = is_converged(stats.norms, s.norm))) break;
-    if (s.momentum_after >= 0 && stats.sweeps >= s.momentum_after)
-      momentum.checked(criterion_ratio(stats.norms, s.norm));
-    wait = cadence.next_wait(stats.sweeps, criterion_ratio(stats.norms, s.norm));
+    if (stats.converged) break;
+    const double ratio = criterion_ratio(stats.norms, s.norm);
+    wait = cadence.next_wait(stats.sweeps, ratio);
+    if (accelerating()) {
+      momentum.checked(ratio);
+      wait = std::min(wait, s.check_every);
+    }
   }
+  if (!exact_velocities) recompute_velocities<W>(p, ws);
   unpack<W>(ws, p, stats);
-  stats.restarts += momentum.restarts;
+  stats.restarts = momentum.restarts;
 }
 
 // The NLGS on packets of the widest width this processor runs (or the workspace's).
@@ -403,54 +459,6 @@ SolveStats solve_nlgs(ContactProblem& p, const SolverSettings& s, std::int32_t n
   } else {
     throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
   }
-  return stats;
-}
-
-// Adds the NLGS stats of the fallback to those of the first NLGS phase.
-void add_fallback(SolveStats& stats, const SolveStats& more) {
-  stats.sweeps += more.sweeps;
-  stats.checks += more.checks;
-  stats.converged = more.converged;
-  stats.norms = more.norms;
-  stats.open = more.open;
-  stats.stick = more.stick;
-  stats.slide = more.slide;
-  stats.sweep_seconds += more.sweep_seconds;
-  stats.check_seconds += more.check_seconds;
-}
-
-// SolverMethod::hybrid: NLGS for hybrid_after sweeps, then APGD from its impulses, then NLGS
-// again from APGD's impulses if the criterion does not hold on them. Each phase starts from the
-// free velocities and the impulses of the one before (the velocities are recomputed from them).
-SolveStats solve_hybrid(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
-                        SolverWorkspace& ws) {
-  ws.free_velocities = p.bodies;
-  SolverSettings first = s;
-  first.max_sweeps = std::min(s.hybrid_after, s.max_sweeps);
-  SolveStats stats = solve_nlgs(p, first, n_disks, ws);
-  if (stats.converged || stats.sweeps >= s.max_sweeps) return stats;
-  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
-  const auto t0 = Clock::now();
-  const ApgdStats m = solve_apgd(p, {s.norm, s.tol, s.apgd_max_iterations}, ws.apgd);
-  stats.apgd_seconds = seconds_since(t0);
-  stats.iterations = m.iterations;
-  stats.matvecs = m.matvecs;
-  stats.restarts = m.restarts;
-  stats.apgd_converged = m.converged;
-  if (m.converged) {
-    stats.converged = true;
-    stats.norms = m.norms;
-    int counts[3] = {0, 0, 0};
-    for (const Contact& c : p.contacts) ++counts[static_cast<int>(c.status)];
-    stats.open = counts[0];
-    stats.stick = counts[1];
-    stats.slide = counts[2];
-    return stats;
-  }
-  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
-  SolverSettings rest = s;
-  rest.max_sweeps = s.max_sweeps - stats.sweeps;
-  add_fallback(stats, solve_nlgs(p, rest, n_disks, ws));
   return stats;
 }
 
@@ -514,8 +522,10 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     stats.converged = true;
     return stats;
   }
-  SolveStats stats = s.method == SolverMethod::hybrid ? solve_hybrid(p, s, n_disks, ws)
-                                                      : solve_nlgs(p, s, n_disks, ws);
+  if (s.method == SolverMethod::accelerated && s.order == SweepOrder::symmetric)
+    throw std::invalid_argument(
+        "solve_contacts: the accelerated method needs forward or backward sweeps");
+  SolveStats stats = solve_nlgs(p, s, n_disks, ws);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "apgd.hpp"
 #include "contact_packet.hpp"
 #include "contact_problem.hpp"
 #include "convergence.hpp"
@@ -33,13 +32,16 @@ enum class CheckCadence { fixed, adaptive };
 // (bench/hard_problems).
 enum class SweepOrder { forward, backward, symmetric };
 
-// The method of solve_contacts. nlgs: sweeps until the criterion holds (SPEC §2.4). hybrid: NLGS
-// for `hybrid_after` sweeps; a step not converged by then is hard, and its impulses go to APGD
-// (apgd.hpp: the same exact Signorini–Coulomb law, solved as a sequence of bound-constrained
-// QPs by conjugate gradients, whose cost grows like the number of layers of the pile rather
-// than its square); if APGD does not meet the criterion, NLGS sweeps on from its impulses up
-// to max_sweeps. Either way the criterion is evaluated on the impulses returned.
-enum class SolverMethod { nlgs, hybrid };
+// The method of solve_contacts. nlgs: plain sweeps until the criterion holds (SPEC §2.4).
+// accelerated: the same sweeps, and from sweep `accelerate_after` of a step on, Nesterov's
+// momentum between them (Momentum in nlgs.cpp): each sweep starts from the extrapolated
+// impulses Z_k = R_k + β_k (R_k − R_{k−1}) and velocities, and the momentum restarts when the
+// check's ratio rises. A force change needs about √κ sweeps to cross the pile instead of κ
+// (κ ∝ layers²): on 56 hard problems of a 4000-disk pile 243 sweeps instead of 1216
+// (bench/hard_problems). The law and the criterion are the NLGS's; after `accelerate_sweeps`
+// accelerated sweeps without convergence the plain sweeps take over (the fallback), and the
+// velocities are recomputed as v_free + M⁻¹ H R before a converged solve returns.
+enum class SolverMethod { nlgs, accelerated };
 
 struct SolverSettings {
   ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
@@ -53,11 +55,9 @@ struct SolverSettings {
   bool shuffle = false;            // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;  // seed of that order
   bool strict = false;             // throw SolverNotConverged at the cap
-  SolverMethod method = SolverMethod::nlgs;  // NLGS alone, or NLGS then APGD on hard steps
-  int hybrid_after = 100;                    // hybrid: NLGS sweeps before APGD takes over
-  int apgd_max_iterations = 2000;
-  int momentum_after = -1;  // Nesterov momentum on the sweeps from this sweep on (−1: never) //
-                            // hybrid: APGD iteration cap, then NLGS again
+  SolverMethod method = SolverMethod::nlgs;  // plain sweeps, or with momentum on hard steps
+  int accelerate_after = 10;                 // accelerated: plain sweeps before the momentum
+  int accelerate_sweeps = 5000;  // accelerated: momentum sweeps before plain sweeps take over
 };
 
 struct SolveStats {
@@ -66,13 +66,10 @@ struct SolveStats {
   bool converged = false;
   ConvergenceNorms norms;
   int open = 0, stick = 0, slide = 0;
-  double sweep_seconds = 0;     // time in updating sweeps
-  double check_seconds = 0;     // time in check passes
-  int iterations = 0;           // hybrid: APGD iterations (0 when NLGS converged alone)
-  int matvecs = 0;              // hybrid: products by W (each costs about one sweep)
-  int restarts = 0;             // hybrid: APGD momentum restarts
-  bool apgd_converged = false;  // hybrid: APGD met the criterion (no NLGS after it)
-  double apgd_seconds = 0;      // hybrid: time in APGD
+  double sweep_seconds = 0;    // time in updating sweeps
+  double check_seconds = 0;    // time in check passes
+  int accelerated_sweeps = 0;  // accelerated: sweeps started from extrapolated impulses
+  int restarts = 0;            // accelerated: momentum restarts
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
@@ -100,11 +97,12 @@ struct SolverWorkspace {
   std::vector<std::uint32_t> sorted;       // visiting positions in schedule order
   std::vector<std::uint32_t> last;         // per body: level of the last contact touching it
   // The layout above (schedule and lanes) is kept while the contact pairs stay the same.
-  std::vector<std::uint64_t> pairs;           // (a, b) of each contact of the last solve
-  std::size_t layout_bodies = 0;              // bodies of the last solve
-  int layout_lanes = 0;                       // W of the layout; 0: none to reuse
-  ApgdWorkspace apgd;                         // hybrid: APGD's scratch memory
-  std::vector<BodyVelocity> free_velocities;  // hybrid: v_free, kept for APGD and the fallback
+  std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
+  std::size_t layout_bodies = 0;     // bodies of the last solve
+  int layout_lanes = 0;              // W of the layout; 0: none to reuse
+  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum.
+  std::vector<BodyVelocity> free_velocities, momentum_bodies;
+  std::vector<double> momentum_impulses;
 };
 
 class SolverNotConverged : public std::runtime_error {

@@ -54,6 +54,8 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(sa.shuffle, sb.shuffle);
   EXPECT_EQ(sa.shuffle_seed, sb.shuffle_seed);
   EXPECT_EQ(sa.strict, sb.strict);
+  EXPECT_EQ(sa.method, sb.method);
+  EXPECT_EQ(sa.accelerate_after, sb.accelerate_after);
   const ProtocolSettings &pa = a.protocol, &pb = b.protocol;
   EXPECT_EQ(pa.preset, pb.preset);
   EXPECT_EQ(pa.rate_deg_per_step, pb.rate_deg_per_step);
@@ -103,9 +105,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 10 + contact 4 + time 2 + solver 10 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 10 + contact 4 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
   // + output 7 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 56);
+  EXPECT_EQ(keys, 58);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
@@ -198,6 +200,7 @@ RunConfig awkward_config() {
   s.shuffle = true;
   s.shuffle_seed = 42u;
   s.strict = true;
+  s.accelerate_after = 2147483647;
   c.protocol.preset = ProtocolPreset::custom;
   c.protocol.rate_deg_per_step = 0.0003;
   c.protocol.segments = {{SegmentKind::settle, 0.0, 0.0, 0},
@@ -218,6 +221,17 @@ TEST(ConfigRoundTrip, ResolvedTextGivesTheConfigBack) {
   const RunConfig back = parse_config(text, "config.toml");
   expect_same(back, c);
   EXPECT_EQ(resolved_config_toml(back), text);  // and writing it again gives the same bytes
+}
+
+TEST(ConfigRoundTrip, AcceleratedMethodRoundTrips) {
+  RunConfig c = awkward_config();
+  c.solver.order = SweepOrder::backward;
+  c.solver.method = SolverMethod::accelerated;
+  c.solver.accelerate_after = 0;
+  ASSERT_NO_THROW(validate(c));
+  const RunConfig back = parse_config(resolved_config_toml(c), "config.toml");
+  expect_same(back, c);
+  EXPECT_EQ(back.solver.method, SolverMethod::accelerated);
 }
 
 TEST(ConfigRoundTrip, EveryProtocolPresetIsAccepted) {
