@@ -81,11 +81,16 @@ void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, dou
   }
 }
 
-int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing, bool defaults) {
+int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing, bool defaults,
+            bool accelerated) {
   World w = read_snapshot(pile).world;
   fs::create_directories(out);
   StepSettings s = paper_step_settings(2e-3);
   if (!defaults) s.solver = reference_nlgs();
+  if (accelerated) {
+    s.solver.method = SolverMethod::accelerated;
+    s.solver.cadence = CheckCadence::adaptive;
+  }
   Harvest h{out, min_sweeps, spacing};
   MoreauJean mj;
   const auto never = [](double) { return false; };
@@ -269,6 +274,9 @@ int main(int argc, char** argv) {
   bool defaults = false;
   h->add_flag("--defaults", defaults,
               "step with the default solver settings (else: a check every 10 sweeps, forward)");
+  bool accelerated = false;
+  h->add_flag("--accelerated", accelerated,
+              "step with the accelerated method and the adaptive check (finds its hard steps)");
   std::vector<fs::path> dirs;
   std::string machine = host_name();
   fs::path results_dir = fs::path(UNJAM_SOURCE_DIR) / "bench" / "results";
@@ -280,6 +288,6 @@ int main(int argc, char** argv) {
   c->add_option("--only", only, "compare only these methods (and the first, nlgs_fixed10)")
       ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
-  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults);
+  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults, accelerated);
   return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats, only);
 }

@@ -289,16 +289,17 @@ bool backward_sweep(SweepOrder order, int sweep) {
 // momentum diverges on every hard problem. The check's ratio (criterion_ratio) is the only
 // residual at hand; the momentum restarts when it rose by more than kRestartRise since the
 // previous check, so checks stay at most check_every sweeps apart while it runs.
-//   Measured on the 56 hard problems of bench/hard_problems (a check every 10 sweeps; mean
-// sweeps, NLGS 1216): restart on any rise 301, on a rise > 20 % 243, > 50 % 319; restart when
-// the change a sweep makes grows (O'Donoghue & Candès' gradient test, per sweep): 392 on 5 of
-// them (restarts too often); a check every 5 sweeps 255, every 20 364; β capped at 0.9 262;
-// backward sweeps 236; symmetric ones diverge (the two half-sweeps are not one descent step);
-// over-relaxation ω = 1.2 diverges on 5. Rejected: APGD itself (the Jacobi step from the NLGS's
-// impulses after 100 sweeps, 1/λ_max step by power iterations): 254 iterations, but a product by
-// W matrix-free costs 2.7 sweeps (1.2× faster than NLGS on 5 problems); MPRGP (Dostál) on the
-// Tresca QP with s = μ R_n in an outer loop: thousands of contacts sit near a bound, so nearly
-// every CG step was cut short (expansion steps), 660 iterations and 1400 products, 7× slower.
+//   Measured on the 56 hard problems of bench/hard_problems (a check every 10 sweeps, momentum
+// from the first sweep; mean sweeps, NLGS 1216): restart on any rise 301, on a rise > 20 % 243, >
+// 50 % 319; restart when the change a sweep makes grows (O'Donoghue & Candès' gradient test, per
+// sweep): 392 on 5 of them (restarts too often); a check every 5 sweeps 255, every 20 364; β capped
+// at 0.9 262; backward sweeps 236; symmetric ones diverge (the two half-sweeps are not one descent
+// step); over-relaxation ω = 1.2 diverges on 5. Rejected: APGD itself (the Jacobi step from the
+// NLGS's impulses after 100 sweeps, 1/λ_max step by power iterations): 254 iterations, but a
+// product by W matrix-free costs 2.7 sweeps (1.2× faster than NLGS on 5 problems); MPRGP (Dostál)
+// on the Tresca QP with s = μ R_n in an outer loop: thousands of contacts sit near a bound, so
+// nearly every CG step was cut short (expansion steps), 660 iterations and 1400 products, 7×
+// slower.
 constexpr double kRestartRise = 1.2;
 
 template <int W>
@@ -377,6 +378,31 @@ void recompute_velocities(ContactProblem& p, const SolverWorkspace& ws) {
                            p.bodies.data());
 }
 
+// The impulses where the momentum starts, and back there for the fallback. The plain sweeps
+// take over from there rather than from where the momentum stopped: on a problem captured in a
+// tilt (bench/hard_problems harvest --accelerated) the plain sweeps converge in 1100 sweeps from
+// the warm start, but cycle (the ratio between 1.3 and 4, period ~1100 sweeps, for 9000 sweeps)
+// from the impulses the momentum left after its 1000 sweeps.
+template <int W>
+void save_impulses(SolverWorkspace& ws) {
+  const ContactPacket<W>* packed = packets<W>(ws).data();
+  ws.momentum_start.resize(2 * W * ws.packet_count);
+  for (std::size_t q = 0; q < ws.packet_count; ++q)
+    for (int l = 0; l < W; ++l) {
+      ws.momentum_start[2 * W * q + l] = packed[q].rn[l];
+      ws.momentum_start[2 * W * q + W + l] = packed[q].rt[l];
+    }
+}
+template <int W>
+void restore_impulses(SolverWorkspace& ws) {
+  ContactPacket<W>* packed = packets<W>(ws).data();
+  for (std::size_t q = 0; q < ws.packet_count; ++q)
+    for (int l = 0; l < W; ++l) {
+      packed[q].rn[l] = ws.momentum_start[2 * W * q + l];
+      packed[q].rt[l] = ws.momentum_start[2 * W * q + W + l];
+    }
+}
+
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
 void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
@@ -414,9 +440,14 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
         momentum.reset();  // its R_{k−1} is by lane of the old layout
       }
       if (accelerating()) {
+        if (stats.accelerated_sweeps == 0) save_impulses<W>(ws);
         momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
         ++stats.accelerated_sweeps;
         exact_velocities = false;
+      } else if (!exact_velocities) {  // the budget is spent: the fallback
+        restore_impulses<W>(ws);
+        recompute_velocities<W>(p, ws);
+        exact_velocities = true;
       }
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
@@ -437,9 +468,9 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     if (stats.converged) break;
     const double ratio = criterion_ratio(stats.norms, s.norm);
     wait = cadence.next_wait(stats.sweeps, ratio);
-    if (accelerating()) {
+    if (accelerating()) {  // restarts need checks at a regular pace: every check_every sweeps
       momentum.checked(ratio);
-      wait = std::min(wait, s.check_every);
+      wait = s.check_every;
     }
   }
   if (!exact_velocities) recompute_velocities<W>(p, ws);

@@ -37,10 +37,12 @@ enum class SweepOrder { forward, backward, symmetric };
 // momentum between them (Momentum in nlgs.cpp): each sweep starts from the extrapolated
 // impulses Z_k = R_k + β_k (R_k − R_{k−1}) and velocities, and the momentum restarts when the
 // check's ratio rises. A force change needs about √κ sweeps to cross the pile instead of κ
-// (κ ∝ layers²): on 56 hard problems of a 4000-disk pile 243 sweeps instead of 1216
-// (bench/hard_problems). The law and the criterion are the NLGS's; after `accelerate_sweeps`
-// accelerated sweeps without convergence the plain sweeps take over (the fallback), and the
-// velocities are recomputed as v_free + M⁻¹ H R before a converged solve returns.
+// (κ ∝ layers²): on 56 hard problems of a 4000-disk pile 259 sweeps instead of 1216
+// (bench/hard_problems, accelerate_after = 10). The law and the criterion are the NLGS's.
+// After `accelerate_sweeps` accelerated sweeps without convergence (the hard problems need up to
+// 880) the plain sweeps take over from the impulses where the momentum started, with exactly
+// recomputed velocities (the fallback: the NLGS's solve, late by the budget); before a
+// converged solve returns, the velocities are recomputed as v_free + M⁻¹ H R and checked again.
 enum class SolverMethod { nlgs, accelerated };
 
 struct SolverSettings {
@@ -57,7 +59,7 @@ struct SolverSettings {
   bool strict = false;             // throw SolverNotConverged at the cap
   SolverMethod method = SolverMethod::nlgs;  // plain sweeps, or with momentum on hard steps
   int accelerate_after = 10;                 // accelerated: plain sweeps before the momentum
-  int accelerate_sweeps = 5000;  // accelerated: momentum sweeps before plain sweeps take over
+  int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
 };
 
 struct SolveStats {
@@ -100,9 +102,9 @@ struct SolverWorkspace {
   std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
   std::size_t layout_bodies = 0;     // bodies of the last solve
   int layout_lanes = 0;              // W of the layout; 0: none to reuse
-  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum.
+  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum, R where it started.
   std::vector<BodyVelocity> free_velocities, momentum_bodies;
-  std::vector<double> momentum_impulses;
+  std::vector<double> momentum_impulses, momentum_start;
 };
 
 class SolverNotConverged : public std::runtime_error {

@@ -81,8 +81,8 @@ const BadInput bad_inputs[] = {
     {"[solver]\ncheck_every = 20\nmax_sweeps = 10\n",
      "error: bad.toml:3: solver.max_sweeps: must be >= solver.check_every (20)"},
     {"[solver]\nmethod = \"accelerated\"\norder = \"symmetric\"\n",
-     "error: bad.toml:3: solver.order: must not be \"symmetric\" with solver.method = "
-     "\"accelerated\" (the momentum diverges between half-sweeps)"},
+     "error: bad.toml:2: solver.method: \"accelerated\" needs solver.order = \"forward\" or "
+     "\"backward\""},
     {"[detector]\nrest_energy = 0.1\n",
      "error: bad.toml:2: detector.rest_energy: must be < detector.avalanche_energy (0.01)"},
     {"preset = \"quick\"\n[measure]\nsurface_wall_margin = 40\n",

@@ -238,7 +238,10 @@ TEST(Accelerated, SameBitsEveryTime) {
 }
 
 // The fallback: with a budget of 3 accelerated sweeps the plain sweeps take over from the
-// extrapolated state and still meet the criterion, with exact velocities.
+// impulses where the momentum started, on velocities recomputed from them, and still meet the
+// criterion. From there the sweeps update the velocities as the plain solve does, contact by
+// contact, so they match v_free + M⁻¹ H R to rounding (1e-12 of the largest velocity), not bit
+// for bit.
 TEST(Accelerated, PlainSweepsTakeOverAfterTheBudget) {
   const Tilted& t = tilted();
   SolverSettings s = accelerated(10);
@@ -247,9 +250,15 @@ TEST(Accelerated, PlainSweepsTakeOverAfterTheBudget) {
   const SolveStats st = solve_contacts(p, s);
   EXPECT_TRUE(st.converged);
   EXPECT_EQ(st.accelerated_sweeps, 3);
+  EXPECT_GT(st.sweeps, 13);
   EXPECT_TRUE(is_converged(convergence_norms(p, s.tol), ConvergenceNorm::qm16));
   const std::vector<BodyVelocity> v = velocities_of(t.problem, p);
-  for (std::size_t i = 0; i < v.size(); ++i) ASSERT_EQ(v[i].vx, p.bodies[i].vx) << i;
+  double scale = 0.0;
+  for (const BodyVelocity& b : v) scale = std::max({scale, std::abs(b.vx), std::abs(b.vy)});
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    ASSERT_NEAR(v[i].vx, p.bodies[i].vx, 1e-12 * scale) << i;
+    ASSERT_NEAR(v[i].vy, p.bodies[i].vy, 1e-12 * scale) << i;
+  }
 }
 
 // A step that converges within accelerate_after sweeps is the plain solve, bit for bit.
