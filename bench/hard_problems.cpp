@@ -246,7 +246,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
   }
   // Speed-up: total time of the first method over this one's; and the median of the per-problem
   // ratios (robust to a neighbour's load slowing one solve).
-  fmt::print("\n{} problems; mean per problem (iterations and W products: APGD):\n", files.size());
+  fmt::print("\n{} problems; mean per problem:\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
     fmt::print(
         "  {:22s} {:7.1f} sweeps {:6.1f} checks {:7.1f} accelerated {:8.2f} ms (median {:7.2f})  "
