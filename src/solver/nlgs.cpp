@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "box.hpp"
+#include "convergence.hpp"
 #include "local_update.hpp"
 #include "rng.hpp"
 
@@ -192,48 +194,6 @@ std::int32_t require_immovable_walls(const ContactProblem& p) {
   return static_cast<std::int32_t>(n_disks);
 }
 
-// Sums of the norms (see convergence_norms), accumulated contact by contact in problem order.
-// With R⁻ the current impulse, R⁺ the local solution and the diagonal W block:
-class NormSums {
- public:
-  // R⁻ = (rn, rt), R⁺ = (rn_local, rt_local).
-  void add(double rn, double rt, double rn_local, double rt_local, double w_nn, double w_tt) {
-    const double mrn = 0.5 * (rn + rn_local), mrt = 0.5 * (rt + rt_local);
-    if (mrn == 0.0 && mrt == 0.0) return;
-    ++n_;
-    const double dun = w_nn * (rn_local - rn), dut = w_tt * (rt_local - rt);
-    const double du2 = dun * dun + dut * dut, r2 = mrn * mrn + mrt * mrt;
-    const double wrn0 = w_nn * rn, wrt0 = w_tt * rt, wrn1 = w_nn * rn_local, wrt1 = w_tt * rt_local;
-    wr2_ += 0.5 * (wrn0 * wrn0 + wrt0 * wrt0 + wrn1 * wrn1 + wrt1 * wrt1);
-    wrr_ += 0.5 * (rn * wrn0 + rt * wrt0 + rn_local * wrn1 + rt_local * wrt1);
-    du2_ += du2;
-    du2r2_ += du2 * r2;
-    rdu_ += mrn * dun + mrt * dut;
-    // The maxima of |ΔU| and |ΔU||R̄| are taken on the squares: √ is monotonic and correctly
-    // rounded, so √(max x) = max √x exactly, for one square root per check instead of two per
-    // contact.
-    max_du2_ = std::max(max_du2_, du2);
-    max_du2r2_ = std::max(max_du2r2_, du2 * r2);
-  }
-
-  ConvergenceNorms norms(double tol) const {
-    ConvergenceNorms norms;
-    norms.active = n_;
-    if (n_ == 0) return norms;
-    const double quad_wr = std::sqrt(wr2_ / n_), mean_wrr = wrr_ / n_;
-    norms.quad_dv = std::sqrt(du2_ / n_) / (quad_wr * tol);
-    norms.quad_dvr = std::sqrt(du2r2_ / n_) / (mean_wrr * tol);
-    norms.mean_dvor = rdu_ / (wrr_ * tol);
-    norms.maxm_dv = std::sqrt(max_du2_) / (quad_wr * tol);
-    norms.maxm_dvr = std::sqrt(max_du2r2_) / (mean_wrr * tol);
-    return norms;
-  }
-
- private:
-  double wr2_ = 0, wrr_ = 0, du2_ = 0, du2r2_ = 0, rdu_ = 0, max_du2_ = 0, max_du2r2_ = 0;
-  int n_ = 0;
-};
-
 // The check pass: the local solutions on the packets, then the sums in problem order (their
 // rounding depends on the order).
 template <int W>
@@ -313,6 +273,136 @@ bool backward_sweep(SweepOrder order, int sweep) {
   return order == SweepOrder::backward || (order == SweepOrder::symmetric && sweep % 2 == 1);
 }
 
+// Nesterov's momentum on the sweeps (SolverMethod::accelerated).
+//   Derivation. With the friction thresholds frozen, a Gauss–Seidel sweep is a descent step of
+// the convex QP ½ Rᵀ W R + qᵀ R on the box R_n ≥ 0, |R_t| ≤ μ R_n, like the projected
+// gradient step of APGD (Heyn et al. 2013) or FISTA; the NLGS's law is that sweep with the
+// thresholds following R_n. Nesterov's extrapolation between two steps,
+//     R_{k+1} = sweep(Z_k),  θ_{k+1} = (1 + √(1 + 4θ_k²))/2,
+//     Z_{k+1} = R_{k+1} + (θ_k − 1)/θ_{k+1} (R_{k+1} − R_k),
+// needs about √κ steps where the plain step needs about κ (κ the condition number of the
+// Jacobi-scaled W, which grows like the square of the number of layers). The fixed points are
+// the NLGS's: Z = R there. The velocities are affine in the impulses, v = v_free + M⁻¹ Hᵀ R, so
+// they are extrapolated with the same β and stay consistent without a product by W (up to
+// rounding: solve_packed recomputes them exactly before returning).
+//   Restart (θ = 1, Z = R): the law is not the gradient of a function, and without restarts the
+// momentum diverges on every hard problem. The check's ratio (criterion_ratio) is the only
+// residual at hand; the momentum restarts when it rose by more than kRestartRise since the
+// previous check, so checks stay at most check_every sweeps apart while it runs.
+//   Measured on the 56 hard problems of bench/hard_problems (a check every 10 sweeps, momentum
+// from the first sweep; mean sweeps, NLGS 1216): restart on any rise 301, on a rise > 20 % 243, >
+// 50 % 319; restart when the change a sweep makes grows (O'Donoghue & Candès' gradient test, per
+// sweep): 392 on 5 of them (restarts too often); a check every 5 sweeps 255, every 20 364; β capped
+// at 0.9 262; backward sweeps 236; symmetric ones diverge (the two half-sweeps are not one descent
+// step); over-relaxation ω = 1.2 diverges on 5. Rejected: APGD itself (the Jacobi step from the
+// NLGS's impulses after 100 sweeps, 1/λ_max step by power iterations): 254 iterations, but a
+// product by W matrix-free costs 2.7 sweeps (1.2× faster than NLGS on 5 problems); MPRGP (Dostál)
+// on the Tresca QP with s = μ R_n in an outer loop: thousands of contacts sit near a bound, so
+// nearly every CG step was cut short (expansion steps), 660 iterations and 1400 products, 7×
+// slower.
+constexpr double kRestartRise = 1.2;
+
+template <int W>
+class Momentum {
+ public:
+  Momentum(std::vector<double>& impulses, std::vector<BodyVelocity>& bodies)
+      : prev_(impulses), prev_bodies_(bodies) {}
+
+  // Before a sweep: Z_k from R_k (the packets and bodies as the last sweep left them) and R_{k−1}.
+  void extrapolate(ContactPacket<W>* packets, std::size_t count, std::vector<BodyVelocity>& bodies,
+                   std::int32_t n_disks) {
+    if (!has_prev_) {  // θ = 1: Z = R, recorded
+      prev_.resize(2 * W * count);
+      prev_bodies_.assign(bodies.begin(), bodies.begin() + n_disks);
+      for (std::size_t q = 0; q < count; ++q)
+        for (int l = 0; l < W; ++l) {
+          prev_[2 * W * q + l] = packets[q].rn[l];
+          prev_[2 * W * q + W + l] = packets[q].rt[l];
+        }
+      theta_ = 1.0;
+      has_prev_ = true;
+      return;
+    }
+    const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta_ * theta_));
+    const double beta = (theta_ - 1.0) / theta_next;
+    theta_ = theta_next;
+    for (std::size_t q = 0; q < count; ++q) {
+      ContactPacket<W>& c = packets[q];
+      double* prev = &prev_[2 * W * q];
+      for (int l = 0; l < W; ++l) {
+        const double rn = c.rn[l], rt = c.rt[l];
+        c.rn[l] = rn + beta * (rn - prev[l]);
+        c.rt[l] = rt + beta * (rt - prev[W + l]);
+        prev[l] = rn;
+        prev[W + l] = rt;
+      }
+    }
+    for (std::int32_t b = 0; b < n_disks; ++b) {
+      BodyVelocity& v = bodies[b];
+      BodyVelocity& old = prev_bodies_[b];
+      const BodyVelocity now = v;
+      v.vx += beta * (now.vx - old.vx);
+      v.vy += beta * (now.vy - old.vy);
+      v.w += beta * (now.w - old.w);
+      old = now;
+    }
+  }
+
+  void reset() { has_prev_ = false; }
+
+  // After a check that failed with this ratio.
+  void checked(double ratio) {
+    if (ratio > kRestartRise * last_ratio_) {
+      has_prev_ = false;
+      ++restarts;
+    }
+    last_ratio_ = ratio;
+  }
+
+  int restarts = 0;
+
+ private:
+  std::vector<double>& prev_;               // R_{k−1}: per packet W R_n, then W R_t
+  std::vector<BodyVelocity>& prev_bodies_;  // v(R_{k−1}) of the disks
+  double theta_ = 1.0, last_ratio_ = std::numeric_limits<double>::infinity();
+  bool has_prev_ = false;
+};
+
+// Velocities recomputed from the impulses, v = v_free + M⁻¹ H R (packet order, as the warm
+// start), after accelerated sweeps: the extrapolations leave them consistent only up to
+// rounding.
+template <int W>
+void recompute_velocities(ContactProblem& p, const SolverWorkspace& ws) {
+  std::copy(ws.free_velocities.begin(), ws.free_velocities.end(), p.bodies.begin());
+  apply_packet_impulses<W>(packets<W>(const_cast<SolverWorkspace&>(ws)).data(), ws.packet_count,
+                           p.bodies.data());
+}
+
+// The impulses where the momentum starts, and back there for the fallback. The plain sweeps
+// take over from there rather than from where the momentum stopped: on a problem captured in a
+// tilt (bench/hard_problems harvest --accelerated) the plain sweeps converge in 1100 sweeps from
+// the warm start, but cycle (the ratio between 1.3 and 4, period ~1100 sweeps, for 9000 sweeps)
+// from the impulses the momentum left after its 1000 sweeps.
+template <int W>
+void save_impulses(SolverWorkspace& ws) {
+  const ContactPacket<W>* packed = packets<W>(ws).data();
+  ws.momentum_start.resize(2 * W * ws.packet_count);
+  for (std::size_t q = 0; q < ws.packet_count; ++q)
+    for (int l = 0; l < W; ++l) {
+      ws.momentum_start[2 * W * q + l] = packed[q].rn[l];
+      ws.momentum_start[2 * W * q + W + l] = packed[q].rt[l];
+    }
+}
+template <int W>
+void restore_impulses(SolverWorkspace& ws) {
+  ContactPacket<W>* packed = packets<W>(ws).data();
+  for (std::size_t q = 0; q < ws.packet_count; ++q)
+    for (int l = 0; l < W; ++l) {
+      packed[q].rn[l] = ws.momentum_start[2 * W * q + l];
+      packed[q].rt[l] = ws.momentum_start[2 * W * q + W + l];
+    }
+}
+
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
 void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
@@ -324,6 +414,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   }
   pack<W>(p, n_disks, ws);
   ContactPacket<W>* packed = packets<W>(ws).data();
+  const bool accelerated = s.method == SolverMethod::accelerated;
+  if (accelerated) ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
   // The warm start in packet order adds each body's contributions in the order of its contacts
   // in the visiting order; without shuffle that is the problem order, as the scalar loop.
   if (s.shuffle) {
@@ -332,6 +424,12 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
   }
   CheckSchedule cadence(s);
+  Momentum<W> momentum(ws.momentum_impulses, ws.momentum_bodies);
+  bool exact_velocities = true;  // v = v_free + M⁻¹ H R as the sweeps keep it
+  const auto accelerating = [&] {
+    return accelerated && stats.sweeps >= s.accelerate_after &&
+           stats.accelerated_sweeps < s.accelerate_sweeps;
+  };
   for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
     const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
@@ -339,6 +437,17 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
       if (s.scramble_every > 0 && stats.sweeps > 0 && stats.sweeps % s.scramble_every == 0) {
         scramble<W>(p, s, n_disks, stats.sweeps, ws, stats);
         packed = packets<W>(ws).data();
+        momentum.reset();  // its R_{k−1} is by lane of the old layout
+      }
+      if (accelerating()) {
+        if (stats.accelerated_sweeps == 0) save_impulses<W>(ws);
+        momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
+        ++stats.accelerated_sweeps;
+        exact_velocities = false;
+      } else if (!exact_velocities) {  // the budget is spent: the fallback
+        restore_impulses<W>(ws);
+        recompute_velocities<W>(p, ws);
+        exact_velocities = true;
       }
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
@@ -346,12 +455,42 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     const auto t1 = Clock::now();
     stats.norms = check<W>(p, ws, s.tol);
     ++stats.checks;
+    stats.converged = is_converged(stats.norms, s.norm);
+    if (stats.converged && !exact_velocities) {  // the criterion again, on exact velocities
+      recompute_velocities<W>(p, ws);
+      exact_velocities = true;
+      stats.norms = check<W>(p, ws, s.tol);
+      ++stats.checks;
+      stats.converged = is_converged(stats.norms, s.norm);
+    }
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
-    if ((stats.converged = is_converged(stats.norms, s.norm))) break;
-    wait = cadence.next_wait(stats.sweeps, criterion_ratio(stats.norms, s.norm));
+    if (stats.converged) break;
+    const double ratio = criterion_ratio(stats.norms, s.norm);
+    wait = cadence.next_wait(stats.sweeps, ratio);
+    if (accelerating()) {  // restarts need checks at a regular pace: every check_every sweeps
+      momentum.checked(ratio);
+      wait = s.check_every;
+    }
   }
+  if (!exact_velocities) recompute_velocities<W>(p, ws);
   unpack<W>(ws, p, stats);
+  stats.restarts = momentum.restarts;
+}
+
+// The NLGS on packets of the widest width this processor runs (or the workspace's).
+SolveStats solve_nlgs(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
+                      SolverWorkspace& ws) {
+  SolveStats stats;
+  const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
+  if (lanes == 4) {
+    solve_packed<4>(p, s, n_disks, ws, stats);
+  } else if (lanes == 2) {
+    solve_packed<2>(p, s, n_disks, ws, stats);
+  } else {
+    throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
+  }
+  return stats;
 }
 
 }  // namespace
@@ -409,20 +548,16 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s) {
 }
 
 SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWorkspace& ws) {
-  SolveStats stats;
   const std::int32_t n_disks = require_immovable_walls(p);
   if (p.contacts.empty()) {
+    SolveStats stats;
     stats.converged = true;
     return stats;
   }
-  const int lanes = ws.lanes != 0 ? ws.lanes : wide_packets_available() ? 4 : 2;
-  if (lanes == 4) {
-    solve_packed<4>(p, s, n_disks, ws, stats);
-  } else if (lanes == 2) {
-    solve_packed<2>(p, s, n_disks, ws, stats);
-  } else {
-    throw std::invalid_argument("solve_contacts: SolverWorkspace::lanes must be 0, 2 or 4");
-  }
+  if (s.method == SolverMethod::accelerated && s.order == SweepOrder::symmetric)
+    throw std::invalid_argument(
+        "solve_contacts: the accelerated method needs forward or backward sweeps");
+  SolveStats stats = solve_nlgs(p, s, n_disks, ws);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

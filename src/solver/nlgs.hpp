@@ -15,10 +15,9 @@
 
 #include "contact_packet.hpp"
 #include "contact_problem.hpp"
+#include "convergence.hpp"
 
 namespace unjam {
-
-enum class ConvergenceNorm { quad, maxm, qm16 };
 
 // When the check pass runs (see CheckSchedule in nlgs.cpp): every `check_every` sweeps, or
 // after the first sweep and then when the norms' decrease predicts convergence.
@@ -33,6 +32,19 @@ enum class CheckCadence { fixed, adaptive };
 // (bench/hard_problems).
 enum class SweepOrder { forward, backward, symmetric };
 
+// The method of solve_contacts. nlgs: plain sweeps until the criterion holds (SPEC §2.4).
+// accelerated: the same sweeps, and from sweep `accelerate_after` of a step on, Nesterov's
+// momentum between them (Momentum in nlgs.cpp): each sweep starts from the extrapolated
+// impulses Z_k = R_k + β_k (R_k − R_{k−1}) and velocities, and the momentum restarts when the
+// check's ratio rises. A force change needs about √κ sweeps to cross the pile instead of κ
+// (κ ∝ layers²): on 56 hard problems of a 4000-disk pile 259 sweeps instead of 1216
+// (bench/hard_problems, accelerate_after = 10). The law and the criterion are the NLGS's.
+// After `accelerate_sweeps` accelerated sweeps without convergence (the hard problems need up to
+// 880) the plain sweeps take over from the impulses where the momentum started, with exactly
+// recomputed velocities (the fallback: the NLGS's solve, late by the budget); before a
+// converged solve returns, the velocities are recomputed as v_free + M⁻¹ H R and checked again.
+enum class SolverMethod { nlgs, accelerated };
+
 struct SolverSettings {
   ConvergenceNorm norm = ConvergenceNorm::qm16;   // criterion (see is_converged)
   double tol = 1.666e-4;                          // tolerance of the norms [-]
@@ -45,12 +57,9 @@ struct SolverSettings {
   bool shuffle = false;            // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;  // seed of that order
   bool strict = false;             // throw SolverNotConverged at the cap
-};
-
-// LMGC90's norms, already divided by tol: converged when below 1 (or 16.666).
-struct ConvergenceNorms {
-  double mean_dvor = 0, quad_dv = 0, quad_dvr = 0, maxm_dv = 0, maxm_dvr = 0;
-  int active = 0;  // n: contacts with R̄ ≠ 0
+  SolverMethod method = SolverMethod::nlgs;  // plain sweeps, or with momentum on hard steps
+  int accelerate_after = 10;                 // accelerated: plain sweeps before the momentum
+  int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
 };
 
 struct SolveStats {
@@ -59,8 +68,10 @@ struct SolveStats {
   bool converged = false;
   ConvergenceNorms norms;
   int open = 0, stick = 0, slide = 0;
-  double sweep_seconds = 0;  // time in updating sweeps
-  double check_seconds = 0;  // time in check passes
+  double sweep_seconds = 0;    // time in updating sweeps
+  double check_seconds = 0;    // time in check passes
+  int accelerated_sweeps = 0;  // accelerated: sweeps started from extrapolated impulses
+  int restarts = 0;            // accelerated: momentum restarts
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
@@ -91,19 +102,15 @@ struct SolverWorkspace {
   std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
   std::size_t layout_bodies = 0;     // bodies of the last solve
   int layout_lanes = 0;              // W of the layout; 0: none to reuse
+  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum, R where it started.
+  std::vector<BodyVelocity> free_velocities, momentum_bodies;
+  std::vector<double> momentum_impulses, momentum_start;
 };
 
 class SolverNotConverged : public std::runtime_error {
  public:
   explicit SolverNotConverged(const std::string& what) : std::runtime_error(what) {}
 };
-
-// "quad": |MeanDVoR|, QuadDV, QuadDVR < 1; "maxm": MaxmDV, MaxmDVR < 1; "qm16" (LMGC90's QM/16):
-// the quad norms < 1 and the max norms < 16.666.
-bool is_converged(const ConvergenceNorms& norms, ConvergenceNorm criterion);
-// The criterion's worst norm relative to its bound (16.666 for the max norms of qm16): below 1
-// when converged, up to rounding; 0 without active contacts. Guides the check cadence only.
-double criterion_ratio(const ConvergenceNorms& norms, ConvergenceNorm criterion);
 
 // One check pass: re-solves every contact without updating anything and evaluates the norms.
 ConvergenceNorms convergence_norms(const ContactProblem& problem, double tol);

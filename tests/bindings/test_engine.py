@@ -110,7 +110,7 @@ class Step(unittest.TestCase):
         self.assertEqual(a.hash(), b.hash())
         self.assertEqual(a.hash(), c.hash())
         q = engine.Config.preset("quick")
-        self.assertEqual(q.rate, 0.01)
+        self.assertEqual(q.rate, 0.001)  # the paper's: the quick preset differs in N and L only
         slippery = engine.Config()
         slippery.mu_grain = 0.1
         d = engine.load(pile())
