@@ -32,16 +32,16 @@ int main(int argc, char** argv) {
     // exit 2, not CLI11's two lines and codes 105-109.
     std::string message = unjam::cli::usage_message(&app, e);
     if (!message.empty() && message.back() == '\n') message.pop_back();
-    fmt::print(stderr, "{}\n", unjam::cli::one_line(message));
+    fmt::print(stderr, "{}\n", unjam::one_line(message));
     return unjam::cli::kExitBadInput;
   } catch (const unjam::PileError& e) {
-    fmt::print(stderr, "error: {}\n", unjam::cli::one_line(e.what()));
+    fmt::print(stderr, "error: {}\n", unjam::one_line(e.what()));
     return unjam::cli::kExitBadInput;
   } catch (const unjam::ConfigError& e) {
-    fmt::print(stderr, "{}\n", unjam::cli::one_line(e.what()));
+    fmt::print(stderr, "{}\n", unjam::one_line(e.what()));
     return unjam::cli::kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", unjam::cli::one_line(e.what()));
+    fmt::print(stderr, "error: {}\n", unjam::one_line(e.what()));
     return unjam::cli::kExitFailure;
   }
   return 0;

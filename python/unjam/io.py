@@ -6,11 +6,14 @@ summary.json and snapshots/. An ensemble directory holds ensemble.json, listing 
 """
 
 import csv
+import io
 import json
 import math
 import os
+import struct
 import tomllib
 import warnings
+import zlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -216,16 +219,54 @@ class SnapshotFile:
     run_state: bytes = b""  # /run/state of a run's snapshot (opaque), else empty
 
 
+HDF5_HEADER_SIZE = 512  # unjam's header in the HDF5 user block (src/io/hdf5/hdf5_header.hpp)
+_HDF5_MAGIC = b"unjam hdf5 file\n"
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+
+
+def check_hdf5_header(data, name):
+    """Raises ValueError (one line naming `name`) unless the bytes `data` of a whole file carry
+    unjam's valid header: magic, version 1, size 512, the file's length, the CRC-32 of the bytes
+    after the header (docs/hdf5.md). The same check as the C++ readers, before h5py parses."""
+    def bad(reason):
+        raise ValueError(f"{name}: {reason}")
+    if data.startswith(_HDF5_SIGNATURE):
+        bad("an HDF5 file without unjam's checksum header (written by an older unjam or another "
+            f"program): check it and add the header with `unjam convert --rehash {name}`")
+    if not data.startswith(_HDF5_MAGIC):
+        bad("not an unjam HDF5 file (no \"unjam hdf5 file\" header)")
+    if len(data) < HDF5_HEADER_SIZE:
+        bad(f"truncated: {len(data)} bytes, not even unjam's {HDF5_HEADER_SIZE}-byte header")
+    version, size, length, crc = struct.unpack_from("<IIQI", data, 16)
+    if version != 1:
+        bad(f"header version {version}, this unjam reads version 1")
+    if size != HDF5_HEADER_SIZE:
+        bad(f"header size {size}, expected {HDF5_HEADER_SIZE}: the header is corrupted")
+    if length != len(data):
+        bad(f"{'truncated' if len(data) < length else 'extended'}: {len(data)} bytes, "
+            f"the header says {length}")
+    if any(data[36:HDF5_HEADER_SIZE]):
+        bad("the header's padding is not zero: the header is corrupted")
+    actual = zlib.crc32(memoryview(data)[HDF5_HEADER_SIZE:])
+    if crc != actual:
+        bad(f"checksum mismatch (header crc32 {crc:08x}, contents {actual:08x}): "
+            "the file is corrupted")
+
+
 def load_snapshot(path):
     """Reads a snapshot or pile file (h5py; no compiled module needed) into a SnapshotFile.
 
-    For a World to step, use unjam.load(path) instead."""
+    The file's header is checked first (check_hdf5_header), and h5py parses exactly the bytes
+    checked. For a World to step, use unjam.load(path) instead."""
     import h5py
 
     def text(v):
         return v.decode() if isinstance(v, bytes) else v
 
-    with h5py.File(path, "r") as f:
+    with open(path, "rb") as raw:
+        data = raw.read()
+    check_hdf5_header(data, str(path))
+    with h5py.File(io.BytesIO(data), "r") as f:
         if text(f.attrs.get("format", "")) != "unjam-snapshot":
             raise ValueError(f"{path}: not an unjam snapshot (no format = unjam-snapshot)")
         attrs = {k: text(v) if isinstance(v, (bytes, str)) else v.item() for k, v in f.attrs.items()}

@@ -19,14 +19,16 @@ add_library(unjam_restart restart/byte_stream.cpp restart/world_bytes.cpp restar
 target_include_directories(unjam_restart PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/restart)
 target_link_libraries(unjam_restart PUBLIC unjam_files unjam_contacts)
 
+find_package(ZLIB REQUIRED)
 add_library(unjam_hdf5
-  hdf5/hdf5_file.cpp hdf5/snapshot_hdf5.cpp hdf5/contact_table_hdf5.cpp hdf5/problem_dump.cpp)
+  hdf5/hdf5_header.cpp hdf5/hdf5_file.cpp hdf5/snapshot_hdf5.cpp hdf5/contact_table_hdf5.cpp
+  hdf5/problem_dump.cpp hdf5/hdf5_rehash.cpp)
 target_include_directories(unjam_hdf5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hdf5)
-target_link_libraries(unjam_hdf5 PUBLIC unjam_files unjam_solver unjam_measure HDF5::HDF5)
+target_link_libraries(unjam_hdf5 PUBLIC unjam_files unjam_solver unjam_measure HDF5::HDF5
+                                        ZLIB::ZLIB)
 
 add_library(unjam_render render/raster_image.cpp render/pile_picture.cpp render/vtk_writer.cpp)
 target_include_directories(unjam_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-find_package(ZLIB REQUIRED)
 target_link_libraries(unjam_render PUBLIC unjam_files unjam_measure PNG::PNG ZLIB::ZLIB)
 
 add_library(unjam_exchange exchange/pile_exchange.cpp)

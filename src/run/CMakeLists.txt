@@ -1,4 +1,4 @@
-add_library(unjam_run child_process.cpp ensemble.cpp ensemble_plan.cpp ensemble_progress.cpp interrupt.cpp pile_start.cpp progress.cpp run.cpp run_directory.cpp run_events.cpp run_files.cpp run_lock.cpp run_loop.cpp run_state.cpp terminal_line.cpp)
+add_library(unjam_run child_process.cpp ensemble.cpp ensemble_plan.cpp ensemble_progress.cpp interrupt.cpp one_line_sink.cpp pile_start.cpp progress.cpp run.cpp run_directory.cpp run_events.cpp run_files.cpp run_lock.cpp run_loop.cpp run_state.cpp terminal_line.cpp)
 target_include_directories(unjam_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unjam_run PUBLIC unjam_config unjam_io spdlog::spdlog fmt::fmt)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

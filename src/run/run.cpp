@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "atomic_file.hpp"
+#include "one_line_sink.hpp"
 #include "pile_start.hpp"
 #include "run_directory.hpp"
 #include "run_files.hpp"
@@ -15,12 +16,15 @@ namespace unjam {
 namespace {
 
 // One logger per run (not the global registry), so runs in threads of one process keep apart.
+// Every message is one line, its control characters escaped, in log.txt and on the console.
 std::shared_ptr<spdlog::logger> run_logger(const RunPaths& paths, bool quiet) {
-  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(paths.log().string());
+  auto file =
+      one_line_sink(std::make_shared<spdlog::sinks::basic_file_sink_mt>(paths.log().string()));
   file->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   std::vector<spdlog::sink_ptr> sinks{file};
   if (!quiet) {
-    auto console = status_aware_stderr_sink();  // warnings on their own line, not the status's
+    // Warnings on their own line, not the status's.
+    auto console = one_line_sink(status_aware_stderr_sink());
     console->set_pattern("%l: %v");
     console->set_level(spdlog::level::warn);
     sinks.push_back(console);

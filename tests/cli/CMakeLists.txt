@@ -3,7 +3,7 @@ foreach(suite test_runs test_resume test_ensembles test_columns test_trust test_
   add_test(NAME cli_${suite} COMMAND /usr/bin/python3 -m unittest -v ${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_${suite} PROPERTIES LABELS cli TIMEOUT 900
-                       ENVIRONMENT "UNJAM=$<TARGET_FILE:unjam>;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "UNJAM=$<TARGET_FILE:unjam>;PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
 # The paper-size validation: opt-in (scripts/test.sh --long), about 5 minutes.

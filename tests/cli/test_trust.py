@@ -9,7 +9,7 @@ import tempfile
 import time
 import unittest
 
-from unjam_cli import TINY, UNJAM, tiny_pile, unjam, write_config
+from unjam_cli import TINY, UNJAM, seal_hdf5, tiny_pile, unjam, write_config
 
 # A slow run (ten times the steps of the tiny cycle): long enough to be interrupted, raced.
 SLOW = (("rate = 0.01", "rate = 0.001"),)
@@ -159,8 +159,9 @@ class Signals(unittest.TestCase):
 
 
 def edited_pile(tmp, edit, name="bad.h5", keep_checksums=False):
-    """A copy of the tiny pile with `edit(h5file)` applied by h5py; the checksums dropped (a file
-    made by another program, or crafted) unless keep_checksums."""
+    """A copy of the tiny pile with `edit(h5file)` applied by h5py; the dataset checksums dropped
+    (a file made by another program, or crafted) unless keep_checksums. The file's header is
+    sealed again, as a crafting tool would, so the contents reach unjam's validation."""
     import h5py
     path = pathlib.Path(tmp) / name
     shutil.copy(tiny_pile(1)[1], path)
@@ -171,7 +172,7 @@ def edited_pile(tmp, edit, name="bad.h5", keep_checksums=False):
                 if isinstance(obj, h5py.Dataset) and "checksum" in obj.attrs:
                     del obj.attrs["checksum"]
             f.visititems(drop)
-    return path
+    return seal_hdf5(path)
 
 
 def replace(f, dataset, data):
@@ -251,17 +252,83 @@ class BadFiles(unittest.TestCase):
         self.attack(set_value("contacts/rn", 1, float("nan")), "contacts/rn", 1)
 
     def test_bit_flip_in_data_is_a_checksum_error(self):
+        """Caught by the file's header before libhdf5 parses it; with the header sealed again
+        over the flip (a tool that edits files), by the dataset's own checksum."""
         import h5py
         with tempfile.TemporaryDirectory() as tmp:
             bad = edited_pile(tmp, lambda f: None, keep_checksums=True)
             with h5py.File(bad, "r") as f:
-                offset = f["disks/vx"].id.get_offset()
+                offset = 512 + f["disks/vx"].id.get_offset()  # offsets count from the superblock
             data = bytearray(bad.read_bytes())
             data[offset + 8 * 10 + 2] ^= 0x04  # disk 10's vx, a low mantissa bit
             bad.write_bytes(bytes(data))
             line = one_line_error(self, unjam("measure", bad, check=False))
+            self.assertIn(f"{bad}: checksum mismatch", line)
+            seal_hdf5(bad)
+            line = one_line_error(self, unjam("measure", bad, check=False))
             self.assertIn("disks/vx", line)
             self.assertIn("checksum", line)
+
+
+class Hdf5Header(unittest.TestCase):
+    """Every HDF5 file is checked from its bytes (length, CRC-32) before libhdf5 parses it: by
+    `measure`, by a run's pile.file, by Python's load_snapshot; one line naming the file."""
+
+    def damaged(self, tmp, damage, name="damaged.h5"):
+        path = pathlib.Path(tmp) / name
+        data = bytearray(tiny_pile(1)[1].read_bytes())
+        path.write_bytes(bytes(damage(data)))
+        return path
+
+    def check(self, damage, what):
+        import unjam.io as uio
+        with tempfile.TemporaryDirectory() as tmp:
+            bad = self.damaged(tmp, damage)
+            config = write_config(tmp, bad)
+            for args in (("measure", bad), ("run", config, "-o", f"{tmp}/run", "-q")):
+                with self.subTest(command=args[0], what=what):
+                    line = one_line_error(self, unjam(*args, check=False, timeout=120))
+                    self.assertIn(f"{bad}: ", line)
+                    self.assertIn(what, line)
+            with self.assertRaisesRegex(ValueError, what):
+                uio.load_snapshot(bad)
+
+    def test_a_flipped_byte(self):
+        def flip(d):
+            d[len(d) // 2] ^= 0x20
+            return d
+        self.check(flip, "checksum mismatch")
+
+    def test_a_truncated_file(self):
+        self.check(lambda d: d[: len(d) - 100], "truncated")
+
+    def test_not_an_unjam_file(self):
+        self.check(lambda d: b"x, y, r\n" + d, "not an unjam HDF5 file")
+
+    def test_a_file_without_the_header_is_refused_until_rehashed(self):
+        import unjam.io as uio
+        with tempfile.TemporaryDirectory() as tmp:
+            legacy = self.damaged(tmp, lambda d: d[512:])  # as unjam wrote it before the header
+            line = one_line_error(self, unjam("measure", legacy, check=False))
+            self.assertIn(f"unjam convert --rehash {legacy}", line)
+            with self.assertRaisesRegex(ValueError, "--rehash"):
+                uio.load_snapshot(legacy)
+            p = unjam("convert", "--rehash", legacy)
+            self.assertIn("checksum header added", p.stdout)
+            self.assertEqual(legacy.read_bytes(), tiny_pile(1)[1].read_bytes())
+            unjam("measure", legacy)
+            self.assertEqual(uio.load_snapshot(legacy).attrs["format"], "unjam-snapshot")
+            p = unjam("convert", "--rehash", legacy)
+            self.assertIn("already valid", p.stdout)
+
+    def test_rehash_refuses_a_corrupted_file(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            good = self.damaged(tmp, lambda d: d, "good.h5")
+            flipped = self.damaged(tmp, lambda d: d[:-1] + bytes([d[-1] ^ 1]), "flipped.h5")
+            p = unjam("convert", "--rehash", good, flipped, check=False)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn(f"error: {flipped}: checksum mismatch", p.stderr)
+            self.assertIn("1 of 2 files not rehashed", p.stderr)
 
 
 class Settings(unittest.TestCase):

@@ -1,8 +1,10 @@
 """Helpers of the process-level tests: run the unjam binary, deposit the test pile once."""
 import os
 import pathlib
+import struct
 import subprocess
 import tempfile
+import zlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 UNJAM = os.environ.get("UNJAM", "unjam")
@@ -68,3 +70,16 @@ def tiny_pile(seed=1, subs=()):
         unjam("deposit", config, "-o", root / "deposit", "-q")
         _PILE[key] = (root / "deposit", root / "deposit" / "pile.h5")
     return _PILE[key]
+
+
+def seal_hdf5(path):
+    """Stamps unjam's header (docs/hdf5.md) on an HDF5 file with a 512-byte user block, as a
+    tool that edits unjam's files would have to: the crafted contents then reach unjam's own
+    validation instead of being refused as corrupted."""
+    path = pathlib.Path(path)
+    body = path.read_bytes()[512:]
+    header = bytearray(512)
+    header[:16] = b"unjam hdf5 file\n"
+    struct.pack_into("<IIQI", header, 16, 1, 512, 512 + len(body), zlib.crc32(body))
+    path.write_bytes(bytes(header) + body)
+    return path

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "atomic_file.hpp"
+#include "hdf5_header.hpp"
 
 namespace unjam {
 namespace {
@@ -145,16 +146,10 @@ void Hdf5Location::close() {
   checked(is_file_ ? H5Fclose(id) : H5Gclose(id), where_, "", "close");
 }
 
-Hdf5Location Hdf5Location::create_file(const std::filesystem::path& path) {
-  const std::string p = path.string();
-  const Handle fcpl = untimed(H5P_FILE_CREATE, p, "");
-  const hid_t id =
-      checked(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), p, "", "H5Fcreate");
-  return Hdf5Location(id, true, p);
-}
-
 Hdf5Location Hdf5Location::create_memory_file(const std::string& name) {
   const Handle fcpl = untimed(H5P_FILE_CREATE, name, "");
+  // Room for unjam's header (hdf5_header.hpp), filled by take_image once the file is complete.
+  checked(H5Pset_userblock(fcpl.get(), kHdf5HeaderSize), name, "", "H5Pset_userblock");
   const Handle fapl(checked(H5Pcreate(H5P_FILE_ACCESS), name, "", "H5Pcreate"), H5Pclose);
   checked(H5Pset_fapl_core(fapl.get(), 1 << 16, false), name, "", "H5Pset_fapl_core");
   const hid_t id = checked(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), name, "",
@@ -164,19 +159,37 @@ Hdf5Location Hdf5Location::create_memory_file(const std::string& name) {
 
 std::vector<std::uint8_t> Hdf5Location::take_image() {
   checked(H5Fflush(id_, H5F_SCOPE_GLOBAL), where_, "", "H5Fflush");
+  // The image libhdf5 gives starts at the superblock: the user block is put in front of it.
   const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
   if (size < 0) fail(where_, "", "H5Fget_file_image");
-  std::vector<std::uint8_t> image(static_cast<std::size_t>(size));
-  if (H5Fget_file_image(id_, image.data(), image.size()) != size)
+  std::vector<std::uint8_t> image(kHdf5HeaderSize + static_cast<std::size_t>(size));
+  if (H5Fget_file_image(id_, image.data() + kHdf5HeaderSize, static_cast<std::size_t>(size)) !=
+      size)
     fail(where_, "", "H5Fget_file_image");
   close();
+  seal_hdf5_image(image);
   return image;
 }
 
-Hdf5Location Hdf5Location::open_file(const std::filesystem::path& path) {
-  require_regular_file(path);
+Hdf5Location Hdf5Location::open_file(const std::filesystem::path& path, Hdf5Open mode) {
   const std::string p = path.string();
-  const hid_t id = checked(H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), p, "", "H5Fopen");
+  // Checked from the plain bytes before libhdf5 sees them; then libhdf5 parses exactly those
+  // bytes (an image in memory), not a file that may have changed since.
+  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
+  const Hdf5HeaderCheck header = inspect_hdf5_image(bytes, p);
+  if (header.state == Hdf5HeaderState::invalid ||
+      (header.state == Hdf5HeaderState::legacy && mode != Hdf5Open::accept_legacy))
+    throw IoError(header.reason);
+  const Handle fapl(checked(H5Pcreate(H5P_FILE_ACCESS), p, "", "H5Pcreate"), H5Pclose);
+  checked(H5Pset_fapl_core(fapl.get(), 1 << 16, false), p, "", "H5Pset_fapl_core");
+  checked(H5Pset_file_image(fapl.get(), const_cast<std::uint8_t*>(bytes.data()), bytes.size()), p,
+          "", "H5Pset_file_image");
+  // The core driver refuses an image whose name is an existing file (libhdf5 1.10): the image
+  // gets a name no file can have (nothing exists under /dev/null), unique per open.
+  static std::uint64_t images = 0;
+  const std::string image_name = fmt::format("/dev/null/unjam-image-{}", ++images);
+  const hid_t id =
+      checked(H5Fopen(image_name.c_str(), H5F_ACC_RDONLY, fapl.get()), p, "", "H5Fopen");
   return Hdf5Location(id, true, p);
 }
 

@@ -17,6 +17,12 @@
 
 namespace unjam {
 
+// How open_file treats a file without unjam's header (hdf5_header.hpp).
+enum class Hdf5Open {
+  checked,        // refused with one line saying how to convert it (every reader)
+  accept_legacy,  // opened unverified: for `unjam convert --rehash` only, which validates it
+};
+
 class Hdf5Session {
  public:
   Hdf5Session();
@@ -39,16 +45,18 @@ class Hdf5Location {
   Hdf5Location& operator=(Hdf5Location&&) = delete;
   ~Hdf5Location();
 
-  // A new file at `path` (replacing any file there), or an existing one opened read-only.
-  static Hdf5Location create_file(const std::filesystem::path& path);
-  static Hdf5Location open_file(const std::filesystem::path& path);
+  // An existing file opened read-only, after its header (length, CRC-32) is checked from the
+  // plain bytes: a failure is one IoError line "FILE: reason" before libhdf5 parses anything.
+  static Hdf5Location open_file(const std::filesystem::path& path,
+                                Hdf5Open mode = Hdf5Open::checked);
 
   // A new file in memory (HDF5's core driver, no backing store): `name` is for messages.
   // take_image() then gives its bytes for write_file_atomically, so a full disk fails in our
   // checked write, never inside HDF5 (whose failed close left a broken file id that crashed
   // the program at exit).
   static Hdf5Location create_memory_file(const std::string& name);
-  // The bytes of a file made by create_memory_file; closes it.
+  // The bytes of a file made by create_memory_file, its header sealed (seal_hdf5_image);
+  // closes it.
   std::vector<std::uint8_t> take_image();
 
   // Closes now, throwing IoError if HDF5 cannot flush (the destructor closes silently).

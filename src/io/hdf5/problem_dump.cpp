@@ -88,9 +88,9 @@ void check_problem(const std::filesystem::path& path, const ContactProblem& p) {
   }
 }
 
-ContactProblem read_contact_problem(const std::filesystem::path& path) {
+ContactProblem read_contact_problem(const std::filesystem::path& path, Hdf5Open mode) {
   const Hdf5Session session;
-  const Hdf5Location file = Hdf5Location::open_file(path);
+  const Hdf5Location file = Hdf5Location::open_file(path, mode);
   if (file.string_attribute("format") != kFormat || file.int_attribute("version") != kVersion)
     throw IoError(
         fmt::format("{} is not an unjam contact problem of version {}", path.string(), kVersion));

@@ -99,9 +99,9 @@ void write_snapshot(const std::filesystem::path& path, const World& world, doubl
   write_file_atomically(path, file.take_image());
 }
 
-Snapshot read_snapshot(const std::filesystem::path& path) {
+Snapshot read_snapshot(const std::filesystem::path& path, Hdf5Open mode) {
   const Hdf5Session session;
-  const Hdf5Location file = Hdf5Location::open_file(path);
+  const Hdf5Location file = Hdf5Location::open_file(path, mode);
   if (file.string_attribute("format") != kFormat || file.int_attribute("version") != kVersion)
     throw IoError(
         fmt::format("{} is not an unjam snapshot of version {}", path.string(), kVersion));

@@ -9,7 +9,8 @@
 //                bytes of the run layer, for `pile.start = "continue"`
 // Every dataset has a string attribute `unit`; the root's attribute `units` lists the root's.
 // docs/hdf5.md describes every object.
-// The file is written atomically; reading it gives back the World bit for bit.
+// The file starts with unjam's 512-byte header (length, CRC-32: hdf5_header.hpp), checked before
+// libhdf5 parses it. The file is written atomically; reading it gives back the World bit for bit.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "hdf5_file.hpp"
 #include "world.hpp"
 
 namespace unjam {
@@ -31,6 +33,7 @@ struct Snapshot {
 // unless h > 0.
 void write_snapshot(const std::filesystem::path& path, const World& world, double h,
                     std::span<const std::uint8_t> run_state = {});
-Snapshot read_snapshot(const std::filesystem::path& path);
+// Refuses a file without unjam's header unless `mode` says otherwise (hdf5_rehash.hpp).
+Snapshot read_snapshot(const std::filesystem::path& path, Hdf5Open mode = Hdf5Open::checked);
 
 }  // namespace unjam

@@ -1,16 +1,16 @@
 // Every message of the program is one line: control characters in a value (a newline in a
-// path, an escape sequence in a key) are written as \n, \t, \xNN, so they cannot split the line
-// or drive the terminal.
+// path, an escape sequence in a key) are written as \n, \r, \t, \xNN, so they cannot split the
+// line or drive the terminal. Used for the CLI's errors and for every message of a run's log
+// (run/one_line_sink.hpp: log.txt and the console's warnings).
 #pragma once
-
-#include <fmt/format.h>
 
 #include <string>
 #include <string_view>
 
-namespace unjam::cli {
+namespace unjam {
 
 inline std::string one_line(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
@@ -22,11 +22,11 @@ inline std::string one_line(std::string_view text) {
     else if (c == '\t')
       out += "\\t";
     else if (u < 0x20 || u == 0x7f)
-      out += fmt::format("\\x{:02x}", u);
+      out += {'\\', 'x', kHex[u >> 4], kHex[u & 15]};
     else
       out += c;
   }
   return out;
 }
 
-}  // namespace unjam::cli
+}  // namespace unjam
