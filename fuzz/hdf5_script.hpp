@@ -85,6 +85,7 @@ class Reader {
   explicit Reader(std::span<const std::uint8_t> in) : in_(in) {}
   bool take(void* out, std::size_t n) {
     if (in_.size() - at_ < n) return false;
+    if (n == 0) return true;  // an empty dataset: no buffer to copy to
     std::memcpy(out, in_.data() + at_, n);
     at_ += n;
     return true;

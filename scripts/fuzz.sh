@@ -4,6 +4,7 @@
 # HDF5 files (the gate before libhdf5), and the HDF5 snapshot and contact-problem readers (fed
 # valid files written from a fuzzed script: fuzz/hdf5_script.hpp).
 #   scripts/fuzz.sh [SECONDS]     SECONDS per target, default 60 (scripts/test.sh: 45)
+#   FUZZ_TARGETS="snapshot problem_dump" scripts/fuzz.sh 600     some targets only
 # Seeds come from fuzz/corpus/<target> (read only); new inputs go to build-fuzz/fuzz/found-*.
 # A crash leaves crash-* / leak-* / timeout-* files in build-fuzz/fuzz/artifacts and fails the
 # script: copy the input into fuzz/corpus/<target> once unjam is fixed, so the default build's
@@ -11,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-targets=(config checkpoint hdf5_header snapshot problem_dump)
+read -ra targets <<<"${FUZZ_TARGETS:-config checkpoint hdf5_header snapshot problem_dump}"
 flags="-g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined,fuzzer-no-link"
 flags+=" -fno-sanitize-recover=undefined"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \

@@ -12,7 +12,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DUNJAM_WERROR=ON -DUNJAM_PYTHON=OFF \
+# Warnings are the normal build's job (-Werror there): with -fsanitize=address gcc 12 warns
+# falsely inside libstdc++ (-Wmaybe-uninitialized in <regex>), so not -Werror here.
+flags+=" -Wno-maybe-uninitialized"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DUNJAM_WERROR=OFF -DUNJAM_PYTHON=OFF \
   "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$(nproc)"

@@ -5,7 +5,7 @@
 #   2. a bounded fuzzing run of every target (scripts/fuzz.sh, FUZZ_SECONDS each, default 45);
 #   3. the default test suite again, built with AddressSanitizer and UBSan (scripts/sanitize.sh).
 # Long validation runs are opt-in: scripts/test.sh --long also runs the tests labelled long
-# (in step 1 only). About 35 minutes on 2 cores from a clean clone, most of it building.
+# (in step 1 only). Steps 2 and 3 each build the code again (build-fuzz/, build-asan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh -DUNJAM_WERROR=ON
