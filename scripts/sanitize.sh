@@ -22,4 +22,8 @@ cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize-lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/scripts/sanitize-ubsan.supp"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE long "$@"
+# The ensemble tests start OpenMPI, whose leaks at exit are suppressed by library name: their
+# stacks must be unwound in full (slower), so they run on their own.
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE long -E cli_test_ensembles "$@"
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+  ctest --test-dir build-asan --output-on-failure -LE long -R cli_test_ensembles "$@"
