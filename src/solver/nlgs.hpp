@@ -57,8 +57,8 @@ struct SolverSettings {
   bool shuffle = false;            // sweep in a seeded random order
   std::uint64_t shuffle_seed = 0;  // seed of that order
   bool strict = false;             // throw SolverNotConverged at the cap
-  SolverMethod method = SolverMethod::nlgs;  // plain sweeps, or with momentum on hard steps
-  int accelerate_after = 10;                 // accelerated: plain sweeps before the momentum
+  SolverMethod method = SolverMethod::accelerated;  // plain sweeps, or with momentum on hard steps
+  int accelerate_after = 10;                        // accelerated: plain sweeps before the momentum
   int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
 };
 

@@ -196,7 +196,8 @@ RunConfig awkward_config() {
   s.tol = 5e-324 * 1e10;
   s.cadence = CheckCadence::fixed;
   s.check_every = 7;
-  s.order = SweepOrder::symmetric;
+  s.order = SweepOrder::symmetric;  // plain sweeps only: the momentum diverges with it
+  s.method = SolverMethod::nlgs;
   s.max_sweeps = 70001;
   s.relaxation = 1.9999999999999998;
   s.shuffle = true;

@@ -25,6 +25,13 @@ SolverSettings accelerated(int after) {
   return s;
 }
 
+// The plain sweeps, the reference the momentum is compared with.
+SolverSettings plain_sweeps() {
+  SolverSettings s;
+  s.method = SolverMethod::nlgs;
+  return s;
+}
+
 // k disks of random radii stacked on one vertical line from the floor, each touching the next.
 World column(int k) {
   World w;
@@ -108,7 +115,7 @@ const Tilted& tilted() {
 // Measured: 580 plain sweeps, 140 with the momentum (279 contacts).
 TEST(Accelerated, TiltedPileIsAHardProblemForThePlainSweeps) {
   ContactProblem p = tilted().problem;
-  const SolveStats st = solve_contacts(p, SolverSettings{});
+  const SolveStats st = solve_contacts(p, plain_sweeps());
   EXPECT_TRUE(st.converged);
   EXPECT_GT(st.sweeps, 100);
   EXPECT_GT(p.contacts.size(), 200u);
@@ -126,7 +133,7 @@ std::vector<BodyVelocity> velocities_of(const ContactProblem& free, const Contac
 TEST(Accelerated, TiltedPileMeetsTheCriterionWithConsistentVelocities) {
   const Tilted& t = tilted();
   ContactProblem plain = t.problem;
-  const SolveStats nlgs = solve_contacts(plain, SolverSettings{});
+  const SolveStats nlgs = solve_contacts(plain, plain_sweeps());
   for (int after : {0, 10}) {
     ContactProblem p = t.problem;
     const SolveStats st = solve_contacts(p, accelerated(after));
@@ -265,11 +272,11 @@ TEST(Accelerated, PlainSweepsTakeOverAfterTheBudget) {
 TEST(Accelerated, EasyStepIsThePlainSolve) {
   const Tilted& t = tilted();
   ContactProblem solved = t.problem;
-  ASSERT_TRUE(solve_contacts(solved, SolverSettings{}).converged);
+  ASSERT_TRUE(solve_contacts(solved, plain_sweeps()).converged);
   ContactProblem warm = t.problem;
   warm.contacts = solved.contacts;  // warm start from the solution: converges in 10 sweeps
   ContactProblem a = warm, b = warm;
-  const SolveStats plain = solve_contacts(a, SolverSettings{});
+  const SolveStats plain = solve_contacts(a, plain_sweeps());
   const SolveStats fast = solve_contacts(b, accelerated(10));
   EXPECT_EQ(fast.accelerated_sweeps, 0);
   EXPECT_EQ(plain.sweeps, fast.sweeps);

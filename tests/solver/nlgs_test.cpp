@@ -27,6 +27,7 @@ const Captured& captured() {
     Captured cap;
     World w = test::lattice_pile(100, 10, 3);
     cap.settings = test::paper_settings(0.5 * test::kDMin, 0.5);
+    cap.settings.solver.method = SolverMethod::nlgs;  // these tests are of the plain sweeps
     MoreauJean mj;
     for (int k = 0; k < 250; ++k) mj.step(w, cap.settings);
     mj.capture_next_problem();

@@ -147,6 +147,7 @@ void expect_matches_reference(const SweepCase& sc, int lanes) {
   reused.lanes = lanes;
   for (const ContactProblem& captured : captured_problems()) {
     SolverSettings s;
+    s.method = SolverMethod::nlgs;  // the reference is the plain sweep
     s.shuffle = sc.shuffle;
     s.shuffle_seed = 99;
     s.relaxation = sc.omega;
