@@ -19,11 +19,14 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "hdf5_file.hpp"
 
 namespace unjam::fuzz {
@@ -184,6 +187,27 @@ inline std::vector<std::uint8_t> build_hdf5(std::span<const std::uint8_t> script
   }
   groups.clear();
   return file.take_image();
+}
+
+// One fuzz input of a reader target: the script's file written under `file`, then read by
+// `read`, which must return or throw IoError (anything else is a finding).
+template <class Read>
+int fuzz_reader(std::span<const std::uint8_t> script, const std::filesystem::path& file,
+                Read read) {
+  std::vector<std::uint8_t> image;
+  try {
+    image = build_hdf5(script);
+  } catch (const IoError&) {
+    return 0;  // a script unjam's writer refuses (a name used twice): nothing to read
+  }
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(image.data()),
+             static_cast<std::streamsize>(image.size()));
+  try {
+    read(file);
+  } catch (const IoError&) {
+  }
+  return 0;
 }
 
 }  // namespace unjam::fuzz

@@ -9,6 +9,7 @@
 #include <climits>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <type_traits>
 
 #include "config_check.hpp"
@@ -136,26 +137,21 @@ class TomlReader {
   template <class E>
   void choices(std::string_view key, std::vector<std::string>& value, const Choices<E>& choices,
                std::string_view) {
-    const toml::node* node = find(key);
-    if (!node) return;
-    const std::string path = prefix_ + std::string(key);
-    const toml::array* array = node->as_array();
-    if (!array) return wrong_type(*node, path, "an array of strings");
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      const toml::node& element = *array->get(i);
-      const std::string element_path = path + "[" + std::to_string(i) + "]";
-      state_.lines[element_path] = line_of(element);
-      const auto* text = element.as_string();
-      if (!text) return wrong_type(element, element_path, "a string");
-      if (choice_name(choices, text->get()) == "?")
-        return problem(element, path, unknown_name_reason(choices, text->get()));
-      names.push_back(text->get());
-    }
-    value = std::move(names);
+    string_array(key, value, [&](const std::string& name) -> std::optional<std::string> {
+      if (choice_name(choices, name) != "?") return std::nullopt;
+      return unknown_name_reason(choices, name);
+    });
   }
 
   void names(std::string_view key, std::vector<std::string>& value, std::string_view) {
+    string_array(key, value,
+                 [](const std::string&) -> std::optional<std::string> { return std::nullopt; });
+  }
+
+  // An array of strings at `key`, each accepted when `reject` gives no reason; the value is set
+  // only when every element is accepted.
+  template <class Reject>
+  void string_array(std::string_view key, std::vector<std::string>& value, Reject reject) {
     const toml::node* node = find(key);
     if (!node) return;
     const std::string path = prefix_ + std::string(key);
@@ -168,6 +164,7 @@ class TomlReader {
       state_.lines[element_path] = line_of(element);
       const auto* text = element.as_string();
       if (!text) return wrong_type(element, element_path, "a string");
+      if (const auto reason = reject(text->get())) return problem(element, path, *reason);
       names.push_back(text->get());
     }
     value = std::move(names);

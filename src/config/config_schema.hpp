@@ -144,8 +144,9 @@ void visit_step_fields(RunConfig& c, V& v) {
   v.choice("norm", s.norm, norm_choices, "convergence criterion: qm16 | quad | maxm");
   v.field("tol", s.tol, positive, "tolerance of the norms [-]");
   v.choice("cadence", s.cadence, cadence_choices,
-           "when to check: adaptive (after the first sweep, then when the norms' decrease "
-           "predicts convergence) | fixed (every check_every sweeps)");
+           "when to check: fixed (every check_every sweeps) | adaptive (after the first "
+           "sweep, then when the norms' decrease predicts convergence; leaves deep piles "
+           "jittering at rest, see README)");
   v.field("check_every", s.check_every, at_least_one,
           "fixed: sweeps between two checks; adaptive: the longest wait is at least this");
   v.choice("order", s.order, order_choices,

@@ -21,7 +21,7 @@ struct ContactLaw {
   double mu_wall = 0.5;   // Coulomb coefficient grain–wall [-]
   // β: an overlapping pair separates at β |g_m| / h, recovering the fraction β of its overlap
   // per step (gap_term, local_law.hpp); 0 = SPEC §2.3, overlaps kept, never pushed out [-].
-  // 0.01 with the adaptive check cadence: see gap_term for why, and the measurement.
+  // 0.01 bounds the overlap drift of long quasi-static runs: see gap_term, and the measurement.
   double overlap_recovery = 0.01;
   // s: overlaps up to this depth are kept as they are, recovery acts on the excess (gap_term);
   // set by the run from the configuration's overlap_slop × d̄ [m].

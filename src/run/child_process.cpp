@@ -6,11 +6,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "interrupt.hpp"
 
 extern char** environ;
 
@@ -58,6 +61,28 @@ class Redirection {
   posix_spawn_file_actions_t actions_;
 };
 
+// Waits for the child `pid`, polling, and passes an interrupt of this process (interrupt.hpp)
+// on to it once: a SIGTERM sent to an ensemble alone reaches the runs it waits for, which
+// checkpoint and stop, instead of running to their end. Polling, because the signal may be
+// delivered to another thread than the one waiting here.
+int wait_forwarding_interrupt(pid_t pid, const std::string& program) {
+  int status = 0;
+  bool forwarded = false;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR)
+      throw IoError("waiting for " + program + ": " + std::strerror(errno));
+    if (!forwarded && interrupt_requested()) {
+      kill(pid, interrupt_signal());
+      forwarded = true;
+    }
+    const timespec pause{0, 20'000'000};  // 20 ms
+    nanosleep(&pause, nullptr);
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 }  // namespace
 
 int run_process(const std::vector<std::string>& argv, const std::vector<std::string>& environment,
@@ -68,11 +93,7 @@ int run_process(const std::vector<std::string>& argv, const std::vector<std::str
   const int spawned = posix_spawn(&pid, args.front().c_str(), redirection.actions(), nullptr,
                                   pointers(args).data(), pointers(env).data());
   if (spawned != 0) throw IoError("cannot start " + args.front() + ": " + std::strerror(spawned));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw IoError("waiting for " + args.front() + ": " + std::strerror(errno));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return wait_forwarding_interrupt(pid, args.front());
 }
 
 std::filesystem::path find_program(const std::string& name) {

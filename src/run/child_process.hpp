@@ -9,8 +9,9 @@
 namespace unjam {
 
 // Runs argv[0] (a path) with arguments argv[1..], its environment this process's with the
-// "NAME=value" entries of `environment` set on top, and waits for it (retrying waitpid on EINTR,
-// so a signal to this process does not lose the child). With an `output` file, the child's
+// "NAME=value" entries of `environment` set on top, and waits for it; an interrupt of this
+// process (SIGINT, SIGTERM, ... caught by interrupt.hpp's handlers) is passed on to the child,
+// once, so it can stop the way it stops when interrupted itself. With an `output` file, the child's
 // standard output and error go to it (created or truncated) and its standard input is
 // /dev/null. Returns its exit code, or 128 + the signal number when a signal ended it. Throws
 // IoError when it cannot be started or waited for.

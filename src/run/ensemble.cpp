@@ -24,11 +24,14 @@ std::string read_text(const std::filesystem::path& p) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-// Runs `unjam resume DIR --quiet` as a child process; its exit code says how it ended.
+// Runs `unjam resume DIR --quiet` as a child process; its exit code says how it ended. A child
+// ended by the interrupt passed on to it (run_process) before it could catch it (while it
+// started) was interrupted too: it resumes from its last checkpoint, as after kill -9.
 RunStatus run_child(const std::filesystem::path& program, const std::filesystem::path& dir) {
   const int code = run_process({program.string(), "resume", dir.string(), "--quiet"});
   if (code == 0) return RunStatus::complete;
   if (code == kExitResumable) return RunStatus::interrupted;
+  if (interrupt_requested() && code == 128 + interrupt_signal()) return RunStatus::interrupted;
   throw IoError(fmt::format("run {} failed (exit {})", dir.string(), code));
 }
 

@@ -212,7 +212,7 @@ ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol)
 // When to run the next check pass. The criterion is evaluated on the impulses a solve returns,
 // by the check pass alone; the cadence only chooses when to look, so it changes how many
 // sweeps a solve does past convergence, never what converged means.
-//   fixed: every check_every sweeps (SPEC §2.4).
+//   fixed: every check_every sweeps (SPEC §2.4); the default.
 //   adaptive: after the first sweep (a quiet step of a slow loading converges in one), then at
 // the sweep where the decrease of the norms predicts convergence. With η the criterion's worst
 // ratio (converged when η < 1; criterion_ratio) at the last two checks, after s1 < s2 sweeps,
@@ -222,6 +222,15 @@ ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol)
 // work, and the sweeps done past convergence under an eighth (with s/4, 9 % more sweeps than a
 // check every 10 on captured hard problems; with s/8, 1 %). Without a decrease to extrapolate
 // (the second check, or η not falling) the wait doubles.
+//   Why adaptive is not the default: a quiet step then returns after one sweep with its
+// residual just under tol, and in a deep pile these residuals keep the grains vibrating.
+// Measured on a 4000-disk pile (paper preset, 33 d̄ thick) restarted at rest and held 3000
+// steps at θ = 0: adaptive E_k 1–3e-6 m g d̄ per grain throughout (accelerated or plain,
+// with or without overlap recovery; grains oscillate at ~2e-4 m/s but move 6 µm in 4 s),
+// adaptive with tol/10 ≈ 1e-8, fixed 1.9e-10 after 1000 steps. In the paper-size ensemble
+// one deposition in four took 241 100 steps to reach E_k < 1e-8 and four relaxation holds in
+// ten stayed at 1e-6–4e-6 instead of decaying. On hard steps the adaptive cadence saves
+// nothing (bench/hard_problems: 259 sweeps either way with the momentum).
 //   Rejected: norms accumulated during the updating sweep (LMGC90's way). They measure the change
 // the sweep made, not the residual of the impulses it returns, and summing them in lanes would
 // make the stopping sweep depend on the packet width.

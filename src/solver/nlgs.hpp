@@ -46,9 +46,9 @@ enum class SweepOrder { forward, backward, symmetric };
 enum class SolverMethod { nlgs, accelerated };
 
 struct SolverSettings {
-  ConvergenceNorm norm = ConvergenceNorm::qm16;   // criterion (see is_converged)
-  double tol = 1.666e-4;                          // tolerance of the norms [-]
-  CheckCadence cadence = CheckCadence::adaptive;  // when to check
+  ConvergenceNorm norm = ConvergenceNorm::qm16;  // criterion (see is_converged)
+  double tol = 1.666e-4;                         // tolerance of the norms [-]
+  CheckCadence cadence = CheckCadence::fixed;    // when to check (adaptive: see CheckSchedule)
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
   SweepOrder order = SweepOrder::backward;  // direction of the sweeps
   int max_sweeps = 10000;                   // sweep cap per step

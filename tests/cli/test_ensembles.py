@@ -29,6 +29,28 @@ def ensemble_outputs(directory):
     return files
 
 
+def child_pids(parent):
+    """The processes whose parent is `parent` (from /proc)."""
+    children = []
+    for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # the process ended while we looked
+        if int(fields[1]) == parent:
+            children.append(int(stat.parent.name))
+    return children
+
+
+def cmdline(pid):
+    """The command line of process `pid`, arguments joined by spaces ("" once it has ended)."""
+    try:
+        raw = (pathlib.Path("/proc") / str(pid) / "cmdline").read_bytes()
+    except OSError:
+        return ""
+    return raw.replace(b"\0", b" ").decode()
+
+
 class Ensembles(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -84,6 +106,37 @@ class Ensembles(unittest.TestCase):
             proc.wait()
         unjam("ensemble", self.spec, "-o", directory, "--jobs", "2")
         self.assert_same(directory)
+
+    def test_terminated_ensemble_stops_its_runs_and_resumes_to_the_same_bytes(self):
+        # SIGTERM to the ensemble alone (as a batch system or `kill PID` sends it), not to its
+        # process group: the run it waits for must receive it, checkpoint and stop (its log
+        # says so), and a resubmission must end with the bytes of an uninterrupted ensemble.
+        # With --jobs 2 every run is a child process; the cycle is slow enough (45 000 steps) to
+        # be in flight when the signal comes.
+        root = pathlib.Path(self.tmp.name)
+        base = write_config(root, subs=[("rate = 0.01", "rate = 0.002")], name="slow.toml")
+        spec = root / "slow_ensemble.toml"
+        spec.write_text(f'base = "{base}"\npiles = 1\nprotocols = ["cycle10"]\n')
+        unjam("ensemble", spec, "-o", root / "slow_reference")
+        directory = root / "terminated"
+        proc = subprocess.Popen([UNJAM, "ensemble", spec, "-o", directory, "--jobs", "2"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
+        log = directory / "runs" / "cycle10" / "pile000" / "log.txt"
+        deadline = time.monotonic() + 60
+        while (not (log.is_file() and "segment 1/" in log.read_text())
+               and proc.poll() is None and time.monotonic() < deadline):
+            time.sleep(0.01)
+        self.assertTrue(any("cycle10" in cmdline(pid) for pid in child_pids(proc.pid)))
+        proc.send_signal(signal.SIGTERM)
+        self.assertEqual(proc.wait(), 75)  # kExitResumable
+        self.assertIn("signal 15: checkpoint written", log.read_text())
+        unjam("ensemble", spec, "-o", directory)
+        reference = ensemble_outputs(root / "slow_reference")
+        got = ensemble_outputs(directory)
+        self.assertEqual(sorted(got), sorted(reference))
+        for run, files in reference.items():
+            self.assertEqual(got[run], files, run)
 
     def test_another_specification_in_the_same_directory_is_refused(self):
         other = pathlib.Path(self.tmp.name) / "other.toml"

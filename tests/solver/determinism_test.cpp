@@ -35,13 +35,14 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
 // when anything changes the floating-point operations of a step (their order included). A
 // change that does so on purpose (e.g. a reordered sweep) must update them in the same commit
 // and say why; an unexpected change means results are no longer reproducible across builds.
-//   kGoldenHash: the default settings (the accelerated method, adaptive check cadence, backward
+//   kGoldenHash: the default settings (the accelerated method, a check every 10 sweeps, backward
 // sweeps, overlap recovery 0.01 beyond a slop of 1e-4 d̄). It changed when these became the
-// defaults (issue 8): 0x6f4758f83f9eadbd with the plain sweeps, 0x53bd626e161a54b9 before that
-// without the slop.
+// defaults (issue 8): 0x2ce3bb4d05d314e1 with the adaptive check cadence (dropped: it kept deep
+// piles vibrating at rest), 0x6f4758f83f9eadbd with adaptive and the plain sweeps,
+// 0x53bd626e161a54b9 before that without the slop.
 //   kGoldenHashReference: the engine before the adaptive cadence (a check every 10 sweeps,
 // forward sweeps, overlaps kept), selectable as the reference; unchanged since it was written.
-constexpr std::uint64_t kGoldenHash = 0x2ce3bb4d05d314e1;
+constexpr std::uint64_t kGoldenHash = 0xee1660f53e781668;
 constexpr std::uint64_t kGoldenHashReference = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
