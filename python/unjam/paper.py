@@ -97,17 +97,23 @@ def residual_stress_ratio(series):
     loading towards +θ): res = ½[mean(r − a tanθ | dθ/dt < 0) − mean(r − a tanθ | dθ/dt > 0)]
     over |θ| < NEAR_ZERO, with the pile's own a; typical = max |σ_T/σ_N| over the cycles.
     """
-    a = stress_ratio_slope(series)
+    after = after_first_loading(series)
+    res = residual_stress(series, stress_ratio_slope(series), after)
+    return res / np.nanmax(np.abs(series["stress_ratio"][after]))
+
+
+def residual_stress(series, a, mask):
+    """res of σ_T/σ_N ≈ a tanθ − sign(dθ/dt)·res over the samples of `mask` with |θ| <
+    NEAR_ZERO [-]: half the difference of the mean of σ_T/σ_N − a tanθ between decreasing and
+    increasing θ_g; NaN unless θ crosses 0 both ways within the mask."""
     theta = series["theta"]
-    ratio = series["stress_ratio"]
-    deviation = ratio - a * np.tan(np.deg2rad(theta))
+    deviation = series["stress_ratio"] - a * np.tan(np.deg2rad(theta))
     direction = rotation_direction(series["theta_g"])
-    near = after_first_loading(series) & (np.abs(theta) < NEAR_ZERO)
+    near = mask & (np.abs(theta) < NEAR_ZERO)
     down, up = near & (direction < 0), near & (direction > 0)
     if not down.any() or not up.any():
         return math.nan
-    res = 0.5 * (np.nanmean(deviation[down]) - np.nanmean(deviation[up]))
-    return res / np.nanmax(np.abs(ratio[after_first_loading(series)]))
+    return 0.5 * (np.nanmean(deviation[down]) - np.nanmean(deviation[up]))
 
 
 def compaction_rate(series):

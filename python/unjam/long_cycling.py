@@ -1,0 +1,175 @@
+"""Long cycling (issue 14, item 3): compaction against the number of cycles.
+
+Cycle n ≥ 1 of a run is the samples of its `cycle` column equal to n (from +θ_rev back to
++θ_rev; cycle 0 is the first loading). Per pile and cycle: C (interior window) and ε_V at the
+cycle's last sample (at +θ_rev, the same state of the protocol every cycle), the means of Z
+and Λ over the cycle, and its residual stress ratio (paper.residual_stress over the cycle,
+with the pile's first-loading a, over the cycle's max |σ_T/σ_N|). The ensemble means of C(n)
+and ε_V(n) are fitted by two laws of slow compaction:
+- logarithmic: y(n) = y_1 + b ln n (linear least squares, exact);
+- stretched exponential: y(n) = y_∞ + A exp(−(n/τ)^β), linear in (y_∞, A) for fixed (τ, β):
+  least squares on a (τ, β) grid (τ from TAU_RANGE cycles on a log scale, β in BETA_RANGE),
+  refined REFINE times on a grid of ±SPAN cells around the best point (a cell shrinks 4× a
+  round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost it).
+The law with the smaller rms residual describes the approach to saturation better; y_∞ is
+the saturated value if the stretched exponential wins.
+"""
+
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import paper  # noqa: E402
+from .aggregate import describe  # noqa: E402
+from .study import write_rows  # noqa: E402
+
+MIN_CYCLES = 3  # a protocol is "long cycling" with at least this many cycles
+TAU_RANGE = (0.1, 1e4)  # τ grid [cycles]
+BETA_RANGE = (0.05, 2.0)  # β grid [-]
+GRID = 81  # points per axis of the (τ, β) grid
+REFINE = 14  # refinements of the grid around the best point ...
+SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a quarter of the last)
+PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual")
+
+
+def per_cycle(series):
+    """{column: array over cycles 1..M} and the cycle numbers (module docstring)."""
+    cycle = np.asarray(series["cycle"])
+    numbers = np.arange(1, int(np.nanmax(cycle)) + 1)
+    a = paper.stress_ratio_slope(series)
+    out = {name: np.full(numbers.size, np.nan) for name in PER_CYCLE}
+    for k, n in enumerate(numbers):
+        mask = cycle == n
+        if not mask.any():
+            continue
+        last = np.nonzero(mask)[0][-1]
+        out["c_window"][k] = series["c_window"][last]
+        out["eps_v"][k] = series["eps_v"][last]
+        out["z"][k] = np.nanmean(series["z"][mask])
+        out["lambda"][k] = np.nanmean(series["lambda"][mask])
+        out["residual"][k] = paper.residual_stress(series, a, mask) / np.nanmax(
+            np.abs(series["stress_ratio"][mask]))
+    return numbers, out
+
+
+def fit_log(n, y):
+    """(y_1, b, rms) of y = y_1 + b ln n."""
+    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
+    b, y1 = np.polyfit(np.log(n), y, 1)
+    rms = float(np.sqrt(np.mean((y1 + b * np.log(n) - y) ** 2)))
+    return float(y1), float(b), rms
+
+
+def _linear_fits(n, y, tau, beta):
+    """Least squares of y = y_∞ + A e for every (τ, β) (arrays of one shape): (SSR, y_∞, A)."""
+    e = np.exp(-(n[:, None] / tau.ravel()[None, :]) ** beta.ravel()[None, :])
+    e_mean, y_mean = e.mean(axis=0), y.mean()
+    var_e = ((e - e_mean) ** 2).sum(axis=0)
+    cov = ((e - e_mean) * (y - y_mean)[:, None]).sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        amp = np.where(var_e > 0, cov / var_e, 0.0)
+    y_inf = y_mean - amp * e_mean
+    ssr = ((y[:, None] - y_inf - amp * e) ** 2).sum(axis=0)
+    return ssr.reshape(tau.shape), y_inf.reshape(tau.shape), amp.reshape(tau.shape)
+
+
+def fit_stretched(n, y):
+    """(y_∞, A, τ, β, rms) of y = y_∞ + A exp(−(n/τ)^β) (module docstring)."""
+    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
+    log_tau = np.linspace(*np.log(TAU_RANGE), GRID)
+    beta = np.linspace(*BETA_RANGE, GRID)
+    for _ in range(REFINE + 1):
+        lt, bb = np.meshgrid(log_tau, beta, indexing="ij")
+        ssr, y_inf, amp = _linear_fits(n, y, np.exp(lt), bb)
+        i, j = np.unravel_index(np.nanargmin(ssr), ssr.shape)
+        dl, db = log_tau[1] - log_tau[0], beta[1] - beta[0]
+        log_tau = np.linspace(log_tau[i] - SPAN * dl, log_tau[i] + SPAN * dl, 25)
+        beta = np.linspace(max(beta[j] - SPAN * db, 1e-3), beta[j] + SPAN * db, 25)
+    return (float(y_inf[i, j]), float(amp[i, j]), float(math.exp(lt[i, j])), float(bb[i, j]),
+            float(math.sqrt(ssr[i, j] / n.size)))
+
+
+def fit_row(name, n, y):
+    y1, b, rms_log = fit_log(n, y)
+    y_inf, amp, tau, beta, rms_se = fit_stretched(n, y)
+    return {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
+            "log_rms": rms_log, "se_y_inf": y_inf, "se_A": amp, "se_tau": tau, "se_beta": beta,
+            "se_rms": rms_se, "better": "stretched" if rms_se < rms_log else "log"}
+
+
+def long_protocols(ensemble):
+    return {p: runs for p, runs in sorted(ensemble.by_protocol.items())
+            if runs and "cycle" in runs[0].series
+            and np.nanmax(runs[0].series["cycle"]) >= MIN_CYCLES}
+
+
+def _figure(path, protocol, n, means, stds, fits):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+    fine = np.geomspace(1, n[-1], 200)
+    for ax, name, label, scale in ((axes[0, 0], "c_window", "C", 1.0),
+                                   (axes[0, 1], "eps_v", r"$\varepsilon_V$ [$10^{-3}$]", 1e3)):
+        ax.errorbar(n, means[name] * scale, stds[name] * scale, fmt="o", markersize=3,
+                    capsize=2, label="mean over piles")
+        f = fits[name]
+        ax.plot(fine, (f["log_y1"] + f["log_b"] * np.log(fine)) * scale, "-",
+                label=f"log: b = {f['log_b']:.3g}, rms {f['log_rms']:.2g}")
+        ax.plot(fine, (f["se_y_inf"] + f["se_A"] * np.exp(-(fine / f["se_tau"]) ** f["se_beta"]))
+                * scale, "--", label=f"stretched: τ = {f['se_tau']:.3g}, β = {f['se_beta']:.2f}, "
+                f"rms {f['se_rms']:.2g}")
+        ax.set_xscale("log")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=7)
+    for name, label in (("z", "Z (mean over the cycle)"),):
+        axes[1, 0].errorbar(n, means[name], stds[name], fmt="o", markersize=3, capsize=2)
+        axes[1, 0].set_ylabel(label)
+    ax = axes[1, 1]
+    ax.errorbar(n, 100 * means["lambda"], 100 * stds["lambda"], fmt="s", markersize=3,
+                capsize=2, label=r"$\Lambda$ mean over the cycle [%]")
+    ax.errorbar(n, 100 * means["residual"], 100 * stds["residual"], fmt="o", markersize=3,
+                capsize=2, label=r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]")
+    ax.legend(fontsize=7)
+    for ax in axes.ravel():
+        ax.set_xlabel("cycle n")
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{protocol}: per-cycle values at +θ_rev (C, ε_V) and over each cycle",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def run_study(ensembles, out):
+    lines, cycle_rows, fit_rows = [], [], []
+    for protocol, runs in long_protocols(ensembles[0]).items():
+        tables = [per_cycle(run.series) for run in runs]
+        count = min(len(t[0]) for t in tables)
+        n = tables[0][0][:count]
+        means, stds = {}, {}
+        for name in PER_CYCLE:
+            stacked = np.array([t[1][name][:count] for t in tables])
+            means[name] = np.nanmean(stacked, axis=0)
+            stds[name] = np.array([describe(col).std for col in stacked.T])
+        for k in range(count):
+            row = {"protocol": protocol, "cycle": int(n[k]), "piles": len(runs)}
+            for name in PER_CYCLE:
+                row[f"{name}_mean"], row[f"{name}_std"] = means[name][k], stds[name][k]
+            cycle_rows.append(row)
+        fits = {name: fit_row(name, n, means[name]) for name in ("c_window", "eps_v")}
+        fit_rows += [{"protocol": protocol, **f} for f in fits.values()]
+        _figure(os.path.join(out, f"long_{protocol}.png"), protocol, n, means, stds, fits)
+        for f in fits.values():
+            lines.append(f"{protocol} {f['quantity']}: log y1 {f['log_y1']:.6g} b "
+                         f"{f['log_b']:.4g} (rms {f['log_rms']:.2g}); stretched y_inf "
+                         f"{f['se_y_inf']:.6g} A {f['se_A']:.4g} tau {f['se_tau']:.4g} beta "
+                         f"{f['se_beta']:.3g} (rms {f['se_rms']:.2g}); better: {f['better']}")
+    if not cycle_rows:
+        raise SystemExit(f"{ensembles[0].dir}: no complete runs of {MIN_CYCLES}+ cycles")
+    write_rows(os.path.join(out, "long_cycling.csv"), cycle_rows)
+    write_rows(os.path.join(out, "long_cycling_fits.csv"), fit_rows)
+    lines.append(os.path.join(out, "long_cycling.csv"))
+    return lines

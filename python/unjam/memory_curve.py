@@ -1,0 +1,268 @@
+"""Memory curve (issue 14, item 1): where the final reloading leaves the reversible branch.
+
+A memory run cycles twice between ±θ_rev and then reloads from −θ_rev through θ_rev to the
+avalanche (presets/studies/memory_curve.toml). Its final segment and the previous segment
+that also rotated from −θ_rev towards +θ_rev (the second cycle's reloading) follow the same
+θ_g(t) up to θ_rev, so sample j of both is at the same θ_g.
+
+Departure rule, per observable y (ν, ε_V, r_c) and per θ_rev:
+1. Reference branch of pile k: y_k on the previous reloading as a function of θ_g, continued
+   beyond θ_rev by the straight line fitted to its last EXTEND_FIT degrees.
+   ε_V is cumulative (the pile compacts from cycle to cycle), so for it both branches are
+   taken as increments from their first OFFSET_WINDOW degrees; ν and r_c as they are.
+2. d_k(θ_g) = y_k(final) − y_k(reference), smoothed over SMOOTH degrees; D = mean over
+   piles.
+3. Noise σ = sqrt(mean over the samples with θ_g ≤ θ_rev of var_k(d_k)) / sqrt(K): the
+   standard error of D pooled over the reloading range where the branch is reversible by
+   hypothesis (a departure before θ_rev inflates σ, which makes the rule conservative).
+   Beyond θ_rev the straight continuation is uncertain: σ(θ)² = σ² + mean_k(e_k(θ)²)/K with
+   e_k the prediction error of pile k's fitted line (reference_branch).
+4. θ_d = the first θ_g of the final reloading from which |D| > K_NOISE σ(θ) holds for the next
+   PERSIST degrees; NaN if that never happens before the first pile's avalanche (the end of
+   the piles' common θ_g, aggregate.common_length).
+θ_d ≈ θ_rev is a sharp (Kaiser-like) memory of the largest previous inclination; θ_d < θ_rev
+means the reloading already differs from the previous one (memory fading); θ_d > θ_rev that
+the response continues the reversible branch past θ_rev.
+"""
+
+import math
+import os
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import paper  # noqa: E402
+from .aggregate import angle_statistics, common_length, describe  # noqa: E402
+from .study import mean_std_text, rotation_segments, smooth_along, write_rows  # noqa: E402
+
+OBSERVABLES = {"nu": r"$\nu$ [%]", "eps_v": r"$\varepsilon_V$ increment [$10^{-4}$]",
+               "rc": r"$r_c$ [$\bar d$]"}
+SCALE = {"nu": 100.0, "eps_v": 1e4, "rc": 1.0}
+CUMULATIVE = ("eps_v",)
+SMOOTH = 0.5  # smoothing window of d_k [°]
+EXTEND_FIT = 2.0  # the reference's continuation is fitted to its last EXTEND_FIT degrees
+OFFSET_WINDOW = 0.25  # increments of cumulative observables from their first 0.25° [°]
+K_NOISE = 3.0  # departure: |D| > K_NOISE σ ...
+PERSIST = 0.5  # ... over PERSIST degrees
+MEMORY_NAME = re.compile(r"^memory")
+
+
+def reloading_pair(series):
+    """(previous, final) sample slices and θ_rev [°]: the final segment and the last earlier
+    one starting at the same reversal angle and rotating the same way; None if none."""
+    segments = rotation_segments(series)
+    theta_g = series["theta_g"]
+
+    def start_angle(start):
+        return theta_g[start - 1] if start > 0 else theta_g[0]
+
+    last = segments[-1]
+    final_start = start_angle(last[1])
+    for seg in reversed(segments[:-1]):
+        if seg[3] == last[3] and abs(start_angle(seg[1]) - final_start) < 1e-6:
+            return slice(seg[1], seg[2]), slice(last[1], last[2]), abs(final_start)
+    return None
+
+
+def reference_branch(theta_prev, y_prev, theta):
+    """(reference, its standard error) at θ: the previous branch y_prev(θ_prev), continued
+    beyond its end by the straight line fitted to its last EXTEND_FIT degrees; the error is
+    0 on the branch and the fit's prediction error beyond, s √(1/m + (θ − θ̄)²/Σ(θ_i − θ̄)²)
+    with s the rms residual of the m fitted samples."""
+    ref = np.interp(theta, theta_prev, y_prev)
+    error = np.zeros_like(ref)
+    beyond = theta > theta_prev[-1]
+    if beyond.any():
+        fit = (theta_prev >= theta_prev[-1] - EXTEND_FIT) & np.isfinite(y_prev)
+        x, y = theta_prev[fit], y_prev[fit]
+        slope, intercept = np.polyfit(x, y, 1)
+        ref[beyond] = slope * theta[beyond] + intercept
+        s = np.sqrt(np.sum((y - slope * x - intercept) ** 2) / max(x.size - 2, 1))
+        spread = np.sum((x - x.mean()) ** 2)
+        error[beyond] = s * np.sqrt(1.0 / x.size + (theta[beyond] - x.mean()) ** 2 / spread)
+    return ref, error
+
+
+def branch_difference(series, column, prev, final, length):
+    """(θ_g, d, standard error of the reference) of the final reloading: final − reference
+    branch, smoothed (module doc)."""
+    theta_prev = series["theta_g"][prev]
+    stop = min(final.stop, length)
+    theta = series["theta_g"][final.start:stop]
+    y_prev = np.asarray(series[column][prev], dtype=float)
+    y_final = np.asarray(series[column][final.start:stop], dtype=float)
+    if column in CUMULATIVE:
+        y_prev = y_prev - np.nanmean(y_prev[theta_prev <= theta_prev[0] + OFFSET_WINDOW])
+        y_final = y_final - np.nanmean(y_final[theta <= theta[0] + OFFSET_WINDOW])
+    ref, error = reference_branch(theta_prev, y_prev, theta)
+    return theta, smooth_along(theta, y_final - ref, SMOOTH), error
+
+
+def departure_angle(theta, differences, errors, theta_rev, k_noise=K_NOISE, persist=PERSIST):
+    """(θ_d, σ) from the piles' differences d_k(θ) and their references' standard errors
+    (rows) on a common increasing θ grid; σ is the pooled noise of the reversible range, to
+    which the mean of the references' squared errors over K is added beyond θ_rev."""
+    d = np.asarray(differences, dtype=float)
+    if d.shape[0] < 2:
+        return math.nan, math.nan
+    mean = np.nanmean(d, axis=0)
+    reversible = theta <= theta_rev
+    sigma = math.sqrt(np.nanmean(np.nanvar(d[:, reversible], axis=0, ddof=1)) / d.shape[0])
+    noise = np.sqrt(sigma ** 2 + np.mean(np.asarray(errors) ** 2, axis=0) / d.shape[0])
+    outside = np.abs(mean) > k_noise * noise
+    for i in np.nonzero(outside)[0]:
+        window = (theta >= theta[i]) & (theta <= theta[i] + persist)
+        if theta[i] + persist <= theta[-1] and outside[window].all():
+            return float(theta[i]), sigma
+    return math.nan, sigma
+
+
+def memory_runs(ensemble):
+    """{θ_rev: (runs, previous slice, final slice)} of the memory protocols."""
+    found = {}
+    for protocol, runs in ensemble.by_protocol.items():
+        if not MEMORY_NAME.match(protocol) or not runs:
+            continue
+        pair = reloading_pair(runs[0].series)
+        if pair is not None:
+            found[round(pair[2], 6)] = (protocol, runs, pair[0], pair[1])
+    return dict(sorted(found.items()))
+
+
+def cycles_mask(series, final):
+    """Samples after the first loading and before the final reloading: the cycles proper."""
+    mask = paper.after_first_loading(series)
+    mask[final.start:] = False
+    return mask
+
+
+def cycle_residual(series, mask):
+    """Residual stress ratio of the cycles (paper.residual_stress with the pile's own a) over
+    the typical max |σ_T/σ_N| of the same samples [-]."""
+    res = paper.residual_stress(series, paper.stress_ratio_slope(series), mask)
+    return res / np.nanmax(np.abs(series["stress_ratio"][mask]))
+
+
+def amplitude_row(theta_rev, protocol, runs, prev, final):
+    """The CSV row of one θ_rev and the mean curves D(θ_g) of each observable."""
+    length = common_length(runs)
+    row = {"theta_rev": theta_rev, "protocol": protocol, "piles": len(runs)}
+    curves = {}
+    for column in OBSERVABLES:
+        pairs = [branch_difference(r.series, column, prev, final, length) for r in runs]
+        theta = pairs[0][0]
+        differences = np.array([p[1] for p in pairs])
+        theta_d, sigma = departure_angle(theta, differences, [p[2] for p in pairs], theta_rev)
+        row[f"theta_d_{column}"] = theta_d
+        row[f"noise_{column}"] = sigma
+        curves[column] = (theta, np.nanmean(differences, axis=0), sigma)
+    masks = [cycles_mask(r.series, final) for r in runs]
+    residual = [cycle_residual(r.series, m) for r, m in zip(runs, masks)]
+    lam_mean = [float(np.nanmean(r.series["lambda"][m])) for r, m in zip(runs, masks)]
+    lam_max = [float(np.nanmax(r.series["lambda"][m])) for r, m in zip(runs, masks)]
+    for name, values in (("residual", residual), ("lambda_mean", lam_mean),
+                         ("lambda_max", lam_max),
+                         ("theta_a", [r.summary.get("theta_a") for r in runs])):
+        stats = describe(values)
+        row[f"{name}_mean"], row[f"{name}_std"] = stats.mean, stats.std
+    return row, curves
+
+
+def _reloading_figure(path, runs_by_rev):
+    """ν, ε_V increment, r_c on the previous (dashed) and final (solid) reloading, per θ_rev."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    cmap = plt.get_cmap("viridis")
+    revs = list(runs_by_rev)
+    for n, rev in enumerate(revs):
+        _, runs, prev, final = runs_by_rev[rev]
+        color = cmap(n / max(len(revs) - 1, 1))
+        length = common_length(runs)
+        for ax, column in zip(axes, OBSERVABLES):
+            for part, style in ((prev, "--"), (slice(final.start, min(final.stop, length)), "-")):
+                theta = runs[0].series["theta_g"][part]
+                y = np.nanmean([r.series[column][part] for r in runs], axis=0)
+                if column in CUMULATIVE:
+                    y = y - np.nanmean(y[theta <= theta[0] + OFFSET_WINDOW])
+                ax.plot(theta, smooth_along(theta, y, SMOOTH) * SCALE[column], style,
+                        color=color, linewidth=1.0,
+                        label=f"{rev:g}°" if style == "-" and column == "nu" else None)
+    for ax, column in zip(axes, OBSERVABLES):
+        ax.set_xlabel(r"$\theta_g$ [°]")
+        ax.set_ylabel(OBSERVABLES[column])
+        ax.grid(alpha=0.3)
+    axes[0].legend(title=r"$\theta_{rev}$", fontsize=7, ncol=2)
+    fig.suptitle("Reloading from −θ_rev: previous cycle dashed, final reloading to the "
+                 "avalanche solid (mean over piles, 0.5° windows)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _summary_figure(path, rows, tilt):
+    """θ_d against θ_rev per observable; θ_a, residual stress ratio and Λ against θ_rev."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4))
+    revs = np.array([r["theta_rev"] for r in rows])
+    ax = axes[0]
+    for column, marker in zip(OBSERVABLES, "osD"):
+        ax.plot(revs, [r[f"theta_d_{column}"] for r in rows], marker, label=column,
+                fillstyle="none")
+    ax.plot(revs, revs, "k:", label=r"$\theta_d = \theta_{rev}$")
+    ax.set_xlabel(r"$\theta_{rev}$ [°]")
+    ax.set_ylabel(r"departure angle $\theta_d$ [°]")
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    ax.errorbar(revs, [r["theta_a_mean"] for r in rows], [r["theta_a_std"] for r in rows],
+                fmt="o", capsize=3, label=r"$\theta_a$ of the final loading")
+    if tilt.n:
+        ax.axhspan(tilt.mean - (tilt.std if tilt.n > 1 else 0),
+                   tilt.mean + (tilt.std if tilt.n > 1 else 0), color="0.85",
+                   label=r"$\theta_a$ of tilt (mean ± std)")
+        ax.axhline(tilt.mean, color="0.5")
+    ax.set_xlabel(r"$\theta_{rev}$ [°]")
+    ax.set_ylabel(r"$\theta_a$ [°]")
+    ax.legend(fontsize=8)
+    ax = axes[2]
+    ax.errorbar(revs, [100 * r["residual_mean"] for r in rows],
+                [100 * r["residual_std"] for r in rows], fmt="o", capsize=3,
+                label=r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]")
+    ax.errorbar(revs, [100 * r["lambda_mean_mean"] for r in rows],
+                [100 * r["lambda_mean_std"] for r in rows], fmt="s", capsize=3,
+                label=r"$\Lambda$ mean over the cycles [%]")
+    ax.errorbar(revs, [100 * r["lambda_max_mean"] for r in rows],
+                [100 * r["lambda_max_std"] for r in rows], fmt="^", capsize=3,
+                label=r"$\Lambda$ max over the cycles [%]")
+    ax.set_xlabel(r"$\theta_{rev}$ [°]")
+    ax.legend(fontsize=8)
+    for a in axes:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def run_study(ensembles, out):
+    """memory_curve.csv and two figures in `out`; returns the lines to print."""
+    ensemble = ensembles[0]
+    runs_by_rev = memory_runs(ensemble)
+    if not runs_by_rev:
+        raise SystemExit(f"{ensemble.dir}: no complete memory* runs")
+    rows = [amplitude_row(rev, *entry)[0] for rev, entry in runs_by_rev.items()]
+    write_rows(os.path.join(out, "memory_curve.csv"), rows)
+    tilt = angle_statistics(ensemble.runs("tilt"))["theta_a"]
+    _summary_figure(os.path.join(out, "memory_summary.png"), rows, tilt)
+    _reloading_figure(os.path.join(out, "memory_reloading.png"), runs_by_rev)
+    lines = [f"tilt θ_a: {tilt.mean:.2f} ± {tilt.std:.2f}° (n = {tilt.n})"]
+    for r in rows:
+        lines.append(f"θ_rev {r['theta_rev']:4g}°: θ_d ν {r['theta_d_nu']:6.2f}, ε_V "
+                     f"{r['theta_d_eps_v']:6.2f}, r_c {r['theta_d_rc']:6.2f}°; θ_a "
+                     f"{r['theta_a_mean']:.2f} ± {r['theta_a_std']:.2f}°; res "
+                     f"{100 * r['residual_mean']:.2f} %; Λ {r['lambda_mean_mean']:.4f} "
+                     f"(max {r['lambda_max_mean']:.4f}); piles {r['piles']}")
+    lines.append("residual over all amplitudes: " + mean_std_text([r["residual_mean"]
+                                                                  for r in rows]))
+    lines.append(os.path.join(out, "memory_curve.csv"))
+    return lines

@@ -1,0 +1,261 @@
+"""The studies' analyses (unjam.study, memory_curve, single_piles, long_cycling) on synthetic
+series with known answers."""
+
+import contextlib
+import math
+import os
+import tempfile
+import unittest
+
+import numpy as np
+
+import synthetic
+from unjam import long_cycling, memory_curve, single_piles, study
+from unjam.io import Ensemble, Run
+
+DT = 0.01  # θ_g per sample of the fine paths below [°] (the paper's rate, a sample every 10)
+
+
+@contextlib.contextmanager
+def fine_samples():
+    """synthetic._path with DT per sample instead of its 0.1°."""
+    saved = synthetic.SAMPLE_EVERY
+    synthetic.SAMPLE_EVERY = DT / synthetic.RATE
+    try:
+        yield
+    finally:
+        synthetic.SAMPLE_EVERY = saved
+
+
+def path(targets):
+    with fine_samples():
+        theta_g, segment, branch, cycle = synthetic._path(targets)
+    return {"theta_g": theta_g, "theta": theta_g.copy(), "segment": segment, "branch": branch,
+            "cycle": cycle, "time": np.arange(theta_g.size) * 10 * synthetic.STEP}
+
+
+class Reversals(unittest.TestCase):
+    def test_cycle(self):
+        s = path([10.0, -10.0, 10.0])
+        # reversals at the last sample of the first two segments, exactly at ±10°
+        idx = study.reversals(s)
+        self.assertEqual(len(idx), 2)
+        np.testing.assert_allclose(s["theta_g"][idx], [10.0, -10.0], atol=1e-9)
+
+    def test_reloading_pair(self):
+        s = path([6.0, -6.0, 6.0, -6.0, 25.0])
+        prev, final, rev = memory_curve.reloading_pair(s)
+        self.assertAlmostEqual(rev, 6.0, places=9)
+        # the previous reloading is segment 2, the final segment 4: both start at −6°
+        self.assertEqual(set(s["segment"][prev]), {2.0})
+        self.assertEqual(set(s["segment"][final]), {4.0})
+
+
+def memory_series(theta_rev, departure, height, noise, pile, linear=0.0):
+    """A memory run whose ν is f(θ) = 0.02 + linear·θ on every loading from −θ_rev, plus
+    `height` on the final reloading beyond θ_g = `departure`, plus Gaussian noise."""
+    s = path([theta_rev, -theta_rev, theta_rev, -theta_rev, 24.0])
+    rng = np.random.default_rng(pile)
+    base = 0.02 + linear * s["theta_g"]
+    final = s["segment"] == 4
+    step = np.where(final & (s["theta_g"] > departure), height, 0.0)
+    for column in ("nu", "rc", "eps_v"):
+        s[column] = base + step + noise * rng.standard_normal(s["theta_g"].size)
+    return s
+
+
+class Departure(unittest.TestCase):
+    def runs(self, **kw):
+        return [Run(dir="", series=memory_series(pile=k, **kw), summary={}, config_text="")
+                for k in range(4)]
+
+    def departure(self, theta_rev, **kw):
+        runs = self.runs(theta_rev=theta_rev, **kw)
+        prev, final, _ = memory_curve.reloading_pair(runs[0].series)
+        pairs = [memory_curve.branch_difference(r.series, "nu", prev, final, len(r))
+                 for r in runs]
+        return memory_curve.departure_angle(pairs[0][0], np.array([p[1] for p in pairs]),
+                                            [p[2] for p in pairs], theta_rev)
+
+    def test_step_before_theta_rev(self):
+        # A step of 0.05 ≫ 3σ (σ ≈ 1e-3/√(4·50) after the 0.5° smoothing): the smoothed
+        # difference exceeds 3σ as soon as its window reaches the step, SMOOTH/2 before it,
+        # plus the fraction of the window needed to pass 3σ (3σ/h·SMOOTH < 0.01°).
+        theta_d, sigma = self.departure(10.0, departure=7.0, height=0.05, noise=1e-3)
+        self.assertGreaterEqual(theta_d, 7.0 - memory_curve.SMOOTH / 2 - DT)
+        self.assertLessEqual(theta_d, 7.0 - memory_curve.SMOOTH / 2 + 0.02)
+
+    def test_step_beyond_theta_rev_on_a_sloped_branch(self):
+        # The branch rises linearly: its straight continuation past θ_rev is exact, so the
+        # only departure is the step at 14°.
+        theta_d, _ = self.departure(10.0, departure=14.0, height=0.05, noise=1e-3,
+                                    linear=2e-3)
+        self.assertAlmostEqual(theta_d, 14.0 - memory_curve.SMOOTH / 2, delta=0.03)
+
+    def test_no_departure(self):
+        # Pure noise: |D| > 3σ for 0.5° in a row (≈ 3 independent windows) has probability
+        # ≈ (0.0027)^3 per start: none in 34°.
+        theta_d, sigma = self.departure(8.0, departure=99.0, height=0.0, noise=1e-3)
+        self.assertTrue(math.isnan(theta_d))
+        # σ is the standard error of the mean of 4 piles of d = final − previous, each noise
+        # 1e-3, smoothed over 51 samples (0.5° at 0.01°): √2·1e-3/√51/√4; its estimate from
+        # 4 piles (3 degrees of freedom per sample, 51-sample correlated windows over 1600
+        # samples: ~100 independent values) within 20 %
+        expected = math.sqrt(2) * 1e-3 / math.sqrt(51) / 2
+        self.assertAlmostEqual(sigma, expected, delta=0.2 * expected)
+
+    def test_cumulative_offset_ignored(self):
+        # ε_V shifted by a constant on the final reloading (compaction of a cycle) does not
+        # count as a departure: cumulative columns are compared as increments
+        runs = self.runs(theta_rev=8.0, departure=99.0, height=0.0, noise=1e-4)
+        for r in runs:
+            r.series["eps_v"] = r.series["eps_v"] - 1e-2 * (r.series["segment"] == 4)
+        prev, final, _ = memory_curve.reloading_pair(runs[0].series)
+        pairs = [memory_curve.branch_difference(r.series, "eps_v", prev, final, len(r))
+                 for r in runs]
+        theta_d, _ = memory_curve.departure_angle(pairs[0][0], np.array([p[1] for p in pairs]),
+                                                  [p[2] for p in pairs], 8.0)
+        self.assertTrue(math.isnan(theta_d))
+
+
+def reversal_series(nu0=0.12, decay=1.0, rc0=20.0, jump_at=5.0, phi_before=40.0,
+                    phi_after=-40.0):
+    """One reversal at +18° then unloading to −18°: ν and r_c constant before, then
+    ν0 e^(−Δ/decay), r_c = 2 + (rc0 − 2) e^(−Δ/decay); Φ^w switches from phi_before to
+    phi_after at Δ = jump_at."""
+    s = path([18.0, -18.0])
+    delta = np.where(s["segment"] == 1, 18.0 - s["theta_g"], 0.0)
+    s["nu"] = nu0 * np.exp(-delta / decay)
+    s["rc"] = 2 + (rc0 - 2) * np.exp(-delta / decay)
+    s["phi_w"] = np.where(delta > jump_at, phi_after, phi_before)
+    return s
+
+
+class ReversalSignature(unittest.TestCase):
+    def test_exponential_drop(self):
+        decay = 1.0
+        row = single_piles.reversal_signature(reversal_series(decay=decay),
+                                              study.reversals(reversal_series())[0])
+        self.assertAlmostEqual(row["theta_rev"], 18.0, places=9)
+        self.assertAlmostEqual(row["nu_before"], 0.12, places=12)
+        # a window mean of e^(−Δ) over ±W/2 is e^(−Δ)·sinh(x)/x, x = W/2: 0.26 % high
+        x = single_piles.WINDOW / 2
+        self.assertAlmostEqual(row["nu_2deg"], 0.12 * math.exp(-2) * math.sinh(x) / x,
+                               delta=2e-4)
+        # half point ln 2 · decay, moved by decay·ln(sinh x / x) by the smoothing and by
+        # up to one sample (0.01°)
+        self.assertAlmostEqual(row["nu_half_angle"], math.log(2) * decay, delta=0.015)
+        self.assertAlmostEqual(row["rc_before"], 20.0, places=12)
+
+    def test_phi_w_jump(self):
+        s = reversal_series(jump_at=5.0)
+        row = single_piles.reversal_signature(s, study.reversals(s)[0])
+        # 40° → −40° is an 80° rotation of an axis; the 1° span covers the 0.5° smoothed
+        # transition for starts in [4.25°, 4.75°], the first of which is reported
+        self.assertAlmostEqual(row["phi_w_jump"], 80.0, delta=0.5)
+        self.assertGreaterEqual(row["phi_w_jump_at"], 4.25 - DT)
+        self.assertLessEqual(row["phi_w_jump_at"], 4.75)
+
+    def test_phi_w_axial_wrap(self):
+        # 89° → −89° is a 2° rotation of an axis, not 178°
+        s = reversal_series(phi_before=89.0, phi_after=-89.0)
+        row = single_piles.reversal_signature(s, study.reversals(s)[0])
+        self.assertAlmostEqual(row["phi_w_jump"], 2.0, delta=0.05)
+
+    def test_study_writes_summary(self):
+        runs = [Run(dir="", series={**reversal_series(nu0=0.1 + 0.01 * k), "pile": k},
+                    summary={"pile": k}, config_text="") for k in range(3)]
+        for r in runs:
+            for column in ("stress_ratio", "z", "lambda", "c_window", "eps_v"):
+                r.series[column] = np.zeros_like(r.series["theta_g"])
+        ensemble = Ensemble(dir="synthetic", by_protocol={"cycle18": runs})
+        with tempfile.TemporaryDirectory() as out:
+            single_piles.run_study([ensemble], out)
+            self.assertTrue(os.path.exists(os.path.join(out, "piles_synthetic_cycle18.png")))
+            with open(os.path.join(out, "reversals_summary.csv")) as handle:
+                rows = handle.read().splitlines()
+        self.assertEqual(len(rows), 2)  # header + the one reversal
+        header, values = rows[0].split(","), rows[1].split(",")
+        row = dict(zip(header, values))
+        # ν(2°)/ν_before = e^(−2)·1.0026 < 0.25 in every pile; r_c(2°) ≈ 4.4 d < 5 d
+        self.assertEqual(float(row["fraction_nu_drop"]), 1.0)
+        self.assertEqual(float(row["fraction_rc_few"]), 1.0)
+        # the mean of 0.10, 0.11, 0.12 before the reversal
+        self.assertAlmostEqual(float(row["nu_before_mean"]), 0.11, places=5)
+
+
+class CompactionFits(unittest.TestCase):
+    n = np.arange(1, 101, dtype=float)
+
+    def test_log_law(self):
+        y1, b, rms = long_cycling.fit_log(self.n, 0.80 + 0.002 * np.log(self.n))
+        self.assertAlmostEqual(y1, 0.80, places=12)
+        self.assertAlmostEqual(b, 0.002, places=12)
+        self.assertLess(rms, 1e-12)
+
+    def test_stretched_exponential(self):
+        # noise-free data: the grid, refined 14 times by 4 per axis, resolves ln τ to ~1e-9
+        # and β to ~1e-10; the parameters come back to 0.1 % (y_∞, A to 1e-6 absolute), the
+        # tolerance of a well-conditioned least-squares problem at double precision
+        y = 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6)
+        y_inf, amp, tau, beta, rms = long_cycling.fit_stretched(self.n, y)
+        self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
+        self.assertAlmostEqual(amp, -0.01, delta=1e-6)
+        self.assertAlmostEqual(tau, 7.0, delta=7e-3)
+        self.assertAlmostEqual(beta, 0.6, delta=6e-4)
+        self.assertLess(rms, 1e-7)
+
+    def test_better_law(self):
+        row = long_cycling.fit_row("c", self.n, 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6))
+        self.assertEqual(row["better"], "stretched")
+
+    def test_per_cycle(self):
+        # three cycles at 10°: C and ε_V read at each cycle's last sample (+θ_rev), Z and Λ
+        # averaged over the cycle
+        s = path([10.0, -10.0, 10.0, -10.0, 10.0, -10.0, 10.0])
+        cycle = s["cycle"]
+        s["c_window"] = 0.80 + 0.001 * cycle
+        s["eps_v"] = -1e-4 * cycle
+        s["z"] = 3.0 + 0.1 * cycle
+        s["lambda"] = 0.05 + 0 * cycle
+        s["stress_ratio"] = 0.8 * np.tan(np.deg2rad(s["theta"]))
+        n, values = long_cycling.per_cycle(s)
+        np.testing.assert_array_equal(n, [1, 2, 3])
+        np.testing.assert_allclose(values["c_window"], [0.801, 0.802, 0.803], rtol=1e-12)
+        np.testing.assert_allclose(values["z"], [3.1, 3.2, 3.3], rtol=1e-12)
+        # no residual: σ_T/σ_N = a tanθ both ways
+        np.testing.assert_allclose(values["residual"], 0.0, atol=1e-12)
+
+
+class StudyFiles(unittest.TestCase):
+    """presets/studies/*.toml: the memory protocols are the cycles the analysis expects."""
+
+    directory = os.path.join(os.path.dirname(__file__), "..", "..", "presets", "studies")
+
+    def load(self, name):
+        import tomllib
+        with open(os.path.join(self.directory, name), "rb") as handle:
+            return tomllib.load(handle)
+
+    def test_memory_protocols(self):
+        for name, amplitudes in (("memory_curve.toml", list(range(2, 21))),
+                                 ("memory_curve_quick.toml", [2, 4, 6, 8, 10, 12, 14, 18])):
+            spec = self.load(name)
+            tables = {p["name"]: p["segments"] for p in spec["protocol"]}
+            self.assertEqual(sorted(spec["protocols"]),
+                             sorted(["tilt"] + [f"memory{a:02d}" for a in amplitudes]))
+            for a in amplitudes:
+                segments = tables[f"memory{a:02d}"]
+                # +θ_rev, −θ_rev twice, then the avalanche, all at the paper's 0.001°/step
+                self.assertEqual([s.get("target") for s in segments[:4]], [a, -a, a, -a])
+                self.assertEqual(segments[4]["kind"], "avalanche")
+                self.assertEqual({s["rate"] for s in segments}, {0.001})
+
+    def test_long_cycling(self):
+        self.assertEqual(self.load("long_cycling.toml")["protocols"],
+                         ["cycle10x100", "cycle18x100"])
+        self.assertEqual(self.load("long_cycling.toml")["base"], "paper")
+
+
+if __name__ == "__main__":
+    unittest.main()
