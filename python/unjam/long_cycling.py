@@ -139,7 +139,7 @@ def _figure(path, protocol, n, means, stds, fits):
     fig.suptitle(f"{protocol}: per-cycle values at +θ_rev (C, ε_V) and over each cycle",
                  fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=90)
     plt.close(fig)
 
 

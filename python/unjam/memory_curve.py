@@ -47,7 +47,7 @@ SMOOTH = 0.5  # smoothing window of d_k [°]
 EXTEND_FIT = 2.0  # the reference's continuation is fitted to its last EXTEND_FIT degrees
 OFFSET_WINDOW = 0.25  # increments of cumulative observables from their first 0.25° [°]
 K_NOISE = 3.0  # departure: |D| > K_NOISE σ ...
-PERSIST = 0.5  # ... over PERSIST degrees
+PERSIST = 1.0  # ... over PERSIST degrees (longer than most bursts of ν, 0.2–1°)
 MEMORY_NAME = re.compile(r"^memory")
 
 
@@ -198,7 +198,7 @@ def _reloading_figure(path, runs_by_rev):
     fig.suptitle("Reloading from −θ_rev: previous cycle dashed, final reloading to the "
                  "avalanche solid (mean over piles, 0.5° windows)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=90)
     plt.close(fig)
 
 
@@ -240,7 +240,7 @@ def _summary_figure(path, rows, tilt):
     for a in axes:
         a.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=90)
     plt.close(fig)
 
 

@@ -13,7 +13,10 @@ the other way), with Δ = |θ_g − θ_rev| the angle unloaded since the reversa
 The same numbers of the ensemble mean curve (aggregate.aggregate_protocol; Φ^w averaged as
 axial data) tell which signature survives averaging: a per-pile J well above the mean
 curve's J with a wide spread of Δ_J is a sharp jump in every pile smeared by the average; a
-mean-curve J equal to the per-pile one is a jump at the same place in every pile.
+mean-curve J equal to the per-pile one is a jump at the same place in every pile. The mean of
+axes can also jump where no pile does: where the piles' axes spread so that their mean
+doubled-angle vector is short (its length R, axial_resultant, near 0), the mean direction
+turns fast; R at the middle of the mean curve's jump is reported with it.
 """
 
 import math
@@ -120,6 +123,27 @@ def cycling_protocols(ensemble):
             if runs and reversals(runs[0].series)}
 
 
+def axial_resultant(runs, length):
+    """Per sample, the length R in [0, 1] of the mean over piles of the doubled-angle unit
+    vectors of Φ^w: 1 when all piles agree, near 0 when their axes spread over all directions
+    (then the mean direction is ill-defined and can turn fast without any pile turning)."""
+    doubled = np.deg2rad(2.0 * np.array([r.series["phi_w"][:length] for r in runs]))
+    return np.hypot(np.nanmean(np.cos(doubled), axis=0), np.nanmean(np.sin(doubled), axis=0))
+
+
+def add_resultant(mean_rows, curve, runs):
+    """Each mean-curve row gets R (axial_resultant) at the middle of its Φ^w jump."""
+    resultant = axial_resultant(runs, curve.length)
+    theta_g = curve.index["theta_g"]
+    for row, index in zip(mean_rows, reversals(curve.index)):
+        _, part = segments_around(curve.index, index)
+        delta = np.abs(theta_g[part] - theta_g[index])
+        middle = row["phi_w_jump_at"] + 0.5 * JUMP_SPAN
+        row["phi_w_resultant"] = (float(resultant[part][np.argmin(np.abs(delta - middle))])
+                                  if np.isfinite(middle) else math.nan)
+    return mean_rows
+
+
 METRICS = ("nu_before", "nu_1deg", "nu_2deg", "nu_half_angle", "rc_before", "rc_1deg",
            "rc_2deg", "rc_half_angle", "phi_w_jump", "phi_w_jump_at")
 
@@ -138,6 +162,7 @@ def summary_rows(pile_rows, mean_rows):
             row[f"{m}_mean"], row[f"{m}_std"], row[f"{m}_of_mean_curve"] = \
                 stats.mean, stats.std, mean_row[m]
         ratios = [r["nu_2deg"] / r["nu_before"] for r in rows]
+        row["phi_w_resultant_of_mean_curve"] = mean_row.get("phi_w_resultant", math.nan)
         row["fraction_nu_drop"] = float(np.mean([x < NU_DROP for x in ratios]))
         row["fraction_rc_few"] = float(np.mean([r["rc_2deg"] < RC_FEW for r in rows]))
         out.append(row)
@@ -170,7 +195,7 @@ def _pile_figure(path, title, runs, curve):
     axes[-1].set_xlabel("time since the start [s] (dotted: reversals)")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=90)
     plt.close(fig)
 
 
@@ -182,7 +207,8 @@ def run_study(ensembles, out):
             for run in runs:
                 pile_rows += run_rows(run.series, source, protocol, run.pile)
             curve = aggregate_protocol(protocol, runs)
-            mean_rows += run_rows({**curve.index, **curve.mean}, source, protocol, "mean")
+            mean_rows += add_resultant(run_rows({**curve.index, **curve.mean}, source,
+                                                protocol, "mean"), curve, runs)
             _pile_figure(os.path.join(out, f"piles_{source}_{protocol}.png"),
                          f"{source} {protocol}: {len(runs)} piles", runs, curve)
     write_rows(os.path.join(out, "reversals.csv"), pile_rows + mean_rows)
@@ -198,7 +224,9 @@ def run_study(ensembles, out):
             f"{r['rc_2deg_mean']:.2f} ± {r['rc_2deg_std']:.2f} d (< {RC_FEW:g} d in "
             f"{100 * r['fraction_rc_few']:.0f} %); Φ^w jump {r['phi_w_jump_mean']:.1f} ± "
             f"{r['phi_w_jump_std']:.1f}° at Δ {r['phi_w_jump_at_mean']:.1f} ± "
-            f"{r['phi_w_jump_at_std']:.1f}° (mean curve {r['phi_w_jump_of_mean_curve']:.1f}°)")
+            f"{r['phi_w_jump_at_std']:.1f}° (mean curve {r['phi_w_jump_of_mean_curve']:.1f}° "
+            f"at Δ {r['phi_w_jump_at_of_mean_curve']:.1f}°, R "
+            f"{r['phi_w_resultant_of_mean_curve']:.2f})")
     lines.append("ν_before over all reversals: " + mean_std_text(
         [r["nu_before"] for r in pile_rows]))
     lines.append(os.path.join(out, "reversals_summary.csv"))

@@ -69,14 +69,15 @@ def mean_std_text(values, digits=3):
 
 
 def write_rows(path, rows):
-    """A list of dicts as CSV (the first row's keys as header); floats with 6 digits."""
+    """A list of dicts as CSV, the header every key in order of appearance (empty cells where
+    a row lacks one); floats with 6 digits."""
+    header = list(dict.fromkeys(k for row in rows for k in row))
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
-        header = list(rows[0]) if rows else []
         writer.writerow(header)
         for row in rows:
             writer.writerow([f"{v:.6g}" if isinstance(v, float) else v
-                             for v in (row[k] for k in header)])
+                             for v in (row.get(k, "") for k in header)])
 
 
 def output_dir(args, name):

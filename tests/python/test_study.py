@@ -93,8 +93,8 @@ class Departure(unittest.TestCase):
         self.assertAlmostEqual(theta_d, 14.0 - memory_curve.SMOOTH / 2, delta=0.03)
 
     def test_no_departure(self):
-        # Pure noise: |D| > 3σ for 0.5° in a row (≈ 3 independent windows) has probability
-        # ≈ (0.0027)^3 per start: none in 34°.
+        # Pure noise: |D| > 3σ for PERSIST = 1° in a row (≈ 3 independent 0.5° windows) has
+        # probability ≈ (0.0027)^3 per start: none in 34°.
         theta_d, sigma = self.departure(8.0, departure=99.0, height=0.0, noise=1e-3)
         self.assertTrue(math.isnan(theta_d))
         # σ is the standard error of the mean of 4 piles of d = final − previous, each noise
@@ -161,6 +161,19 @@ class ReversalSignature(unittest.TestCase):
         s = reversal_series(phi_before=89.0, phi_after=-89.0)
         row = single_piles.reversal_signature(s, study.reversals(s)[0])
         self.assertAlmostEqual(row["phi_w_jump"], 2.0, delta=0.05)
+
+    def test_axial_resultant(self):
+        # axes at +45° and −45° are perpendicular: doubled, they cancel (R = 0); equal
+        # axes give R = 1; +89° and −89° are 2° apart, R = cos 2° (exact in double precision)
+        def runs(*angles):
+            return [Run(dir="", series={"phi_w": np.array([a])}, summary={}, config_text="")
+                    for a in angles]
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(45.0, -45.0), 1)[0], 0.0,
+                               places=12)
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(30.0, 30.0), 1)[0], 1.0,
+                               places=12)
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(89.0, -89.0), 1)[0],
+                               math.cos(math.radians(2.0)), places=12)
 
     def test_study_writes_summary(self):
         runs = [Run(dir="", series={**reversal_series(nu0=0.1 + 0.01 * k), "pile": k},
