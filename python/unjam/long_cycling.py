@@ -12,7 +12,10 @@ and ε_V(n) are fitted by two laws of slow compaction:
   refined REFINE times on a grid of ±SPAN cells around the best point (a cell shrinks 4× a
   round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost it).
 The law with the smaller rms residual describes the approach to saturation better; y_∞ is
-the saturated value if the stretched exponential wins.
+the saturated value if the stretched exponential wins. A (τ, β) on the edge of the ranges
+(`se_at_bound`) means the data do not determine the law (too few cycles, a decay within the
+first cycle, a step); a τ beyond the cycles run means saturation is not reached and y_∞ is
+an extrapolation.
 """
 
 import math
@@ -88,10 +91,23 @@ def fit_stretched(n, y):
         ssr, y_inf, amp = _linear_fits(n, y, np.exp(lt), bb)
         i, j = np.unravel_index(np.nanargmin(ssr), ssr.shape)
         dl, db = log_tau[1] - log_tau[0], beta[1] - beta[0]
-        log_tau = np.linspace(log_tau[i] - SPAN * dl, log_tau[i] + SPAN * dl, 25)
-        beta = np.linspace(max(beta[j] - SPAN * db, 1e-3), beta[j] + SPAN * db, 25)
+        log_tau = np.linspace(*_within(log_tau[i], SPAN * dl, np.log(TAU_RANGE)), 25)
+        beta = np.linspace(*_within(beta[j], SPAN * db, BETA_RANGE), 25)
     return (float(y_inf[i, j]), float(amp[i, j]), float(math.exp(lt[i, j])), float(bb[i, j]),
             float(math.sqrt(ssr[i, j] / n.size)))
+
+
+def _within(centre, half, bounds):
+    """[centre − half, centre + half] clipped to bounds."""
+    return max(centre - half, bounds[0]), min(centre + half, bounds[1])
+
+
+def at_bound(tau, beta, relative=1e-6):
+    """Whether a fitted (τ, β) lies on the edge of the grid's ranges: the law is then not
+    determined by the data (e.g. a decay within the first cycle, or no curvature)."""
+    def near(x, bounds):
+        return any(abs(x - b) <= relative * abs(b) for b in bounds)
+    return near(tau, TAU_RANGE) or near(beta, BETA_RANGE)
 
 
 def fit_row(name, n, y):
@@ -99,7 +115,8 @@ def fit_row(name, n, y):
     y_inf, amp, tau, beta, rms_se = fit_stretched(n, y)
     return {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
             "log_rms": rms_log, "se_y_inf": y_inf, "se_A": amp, "se_tau": tau, "se_beta": beta,
-            "se_rms": rms_se, "better": "stretched" if rms_se < rms_log else "log"}
+            "se_rms": rms_se, "se_at_bound": at_bound(tau, beta),
+            "better": "stretched" if rms_se < rms_log else "log"}
 
 
 def long_protocols(ensemble):
@@ -113,25 +130,25 @@ def _figure(path, protocol, n, means, stds, fits):
     fine = np.geomspace(1, n[-1], 200)
     for ax, name, label, scale in ((axes[0, 0], "c_window", "C", 1.0),
                                    (axes[0, 1], "eps_v", r"$\varepsilon_V$ [$10^{-3}$]", 1e3)):
-        ax.errorbar(n, means[name] * scale, stds[name] * scale, fmt="o", markersize=3,
-                    capsize=2, label="mean over piles")
+        ax.errorbar(n, means[name] * scale, np.nan_to_num(stds[name]) * scale, fmt="o",
+                    markersize=3, capsize=2, label="mean over piles")
         f = fits[name]
         ax.plot(fine, (f["log_y1"] + f["log_b"] * np.log(fine)) * scale, "-",
                 label=f"log: b = {f['log_b']:.3g}, rms {f['log_rms']:.2g}")
-        ax.plot(fine, (f["se_y_inf"] + f["se_A"] * np.exp(-(fine / f["se_tau"]) ** f["se_beta"]))
-                * scale, "--", label=f"stretched: τ = {f['se_tau']:.3g}, β = {f['se_beta']:.2f}, "
-                f"rms {f['se_rms']:.2g}")
+        law = f["se_y_inf"] + f["se_A"] * np.exp(-(fine / f["se_tau"]) ** f["se_beta"])
+        ax.plot(fine, law * scale, "--", label=f"stretched: τ = {f['se_tau']:.3g}, "
+                f"β = {f['se_beta']:.2f}, rms {f['se_rms']:.2g}")
         ax.set_xscale("log")
         ax.set_ylabel(label)
         ax.legend(fontsize=7)
-    for name, label in (("z", "Z (mean over the cycle)"),):
-        axes[1, 0].errorbar(n, means[name], stds[name], fmt="o", markersize=3, capsize=2)
-        axes[1, 0].set_ylabel(label)
+    axes[1, 0].errorbar(n, means["z"], np.nan_to_num(stds["z"]), fmt="o", markersize=3,
+                        capsize=2)
+    axes[1, 0].set_ylabel("Z (mean over the cycle)")
     ax = axes[1, 1]
-    ax.errorbar(n, 100 * means["lambda"], 100 * stds["lambda"], fmt="s", markersize=3,
-                capsize=2, label=r"$\Lambda$ mean over the cycle [%]")
-    ax.errorbar(n, 100 * means["residual"], 100 * stds["residual"], fmt="o", markersize=3,
-                capsize=2, label=r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]")
+    ax.errorbar(n, 100 * means["lambda"], 100 * np.nan_to_num(stds["lambda"]), fmt="s",
+                markersize=3, capsize=2, label=r"$\Lambda$ mean over the cycle [%]")
+    ax.errorbar(n, 100 * means["residual"], 100 * np.nan_to_num(stds["residual"]), fmt="o",
+                markersize=3, capsize=2, label=r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]")
     ax.legend(fontsize=7)
     for ax in axes.ravel():
         ax.set_xlabel("cycle n")
@@ -166,7 +183,9 @@ def run_study(ensembles, out):
             lines.append(f"{protocol} {f['quantity']}: log y1 {f['log_y1']:.6g} b "
                          f"{f['log_b']:.4g} (rms {f['log_rms']:.2g}); stretched y_inf "
                          f"{f['se_y_inf']:.6g} A {f['se_A']:.4g} tau {f['se_tau']:.4g} beta "
-                         f"{f['se_beta']:.3g} (rms {f['se_rms']:.2g}); better: {f['better']}")
+                         f"{f['se_beta']:.3g} (rms {f['se_rms']:.2g}"
+                         f"{', at the grid bound' if f['se_at_bound'] else ''}); better: "
+                         f"{f['better']}")
     if not cycle_rows:
         raise SystemExit(f"{ensembles[0].dir}: no complete runs of {MIN_CYCLES}+ cycles")
     write_rows(os.path.join(out, "long_cycling.csv"), cycle_rows)

@@ -218,6 +218,15 @@ class CompactionFits(unittest.TestCase):
         self.assertAlmostEqual(beta, 0.6, delta=6e-4)
         self.assertLess(rms, 1e-7)
 
+    def test_bound_flagged(self):
+        # a step at n = 50 is the limit β → ∞ of the law: the fit stops at the range's β = 2
+        # and says so
+        row = long_cycling.fit_row("c", self.n, 0.81 + 0.01 * (self.n > 50))
+        self.assertEqual(row["se_beta"], long_cycling.BETA_RANGE[1])
+        self.assertTrue(row["se_at_bound"])
+        self.assertFalse(long_cycling.fit_row("c", self.n, 0.82 - 0.01 * np.exp(
+            -(self.n / 7.0) ** 0.6))["se_at_bound"])
+
     def test_better_law(self):
         row = long_cycling.fit_row("c", self.n, 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6))
         self.assertEqual(row["better"], "stretched")
