@@ -1,9 +1,9 @@
 """Memory curve (issue 14, item 1): where the final reloading leaves the reversible branch.
 
-A memory run cycles twice between ±θ_rev and then reloads from −θ_rev through θ_rev to the
-avalanche (presets/studies/memory_curve.toml). Its final segment and the previous segment
-that also rotated from −θ_rev towards +θ_rev (the second cycle's reloading) follow the same
-θ_g(t) up to θ_rev, so sample j of both is at the same θ_g.
+A memory run cycles twice between ±θ_rev, the second cycle's reloading going on from −θ_rev
+through θ_rev to the avalanche (presets/studies/memory_curve.toml). Its final segment and the
+previous segment that also rotated from −θ_rev towards +θ_rev (segment 2, the first cycle's
+reloading) follow the same θ_g(t) up to θ_rev, so sample j of both is at the same θ_g.
 
 Departure rule, per observable y (ν, ε_V, r_c) and per θ_rev:
 1. Reference branch of pile k: y_k on the previous reloading as a function of θ_g, continued
@@ -207,9 +207,9 @@ def _summary_figure(path, rows, tilt):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.4))
     revs = np.array([r["theta_rev"] for r in rows])
     ax = axes[0]
-    for column, marker in zip(OBSERVABLES, "osD"):
+    for column, marker, size in zip(OBSERVABLES, "osD", (10, 7, 4)):
         ax.plot(revs, [r[f"theta_d_{column}"] for r in rows], marker, label=column,
-                fillstyle="none")
+                fillstyle="none", markersize=size)
     ax.plot(revs, revs, "k:", label=r"$\theta_d = \theta_{rev}$")
     ax.set_xlabel(r"$\theta_{rev}$ [°]")
     ax.set_ylabel(r"departure angle $\theta_d$ [°]")
