@@ -4,7 +4,8 @@
 //       0.001°/step (the θ_rev = 18° reversal), then from 18° up to the avalanche and through its
 //       flow; every step whose solve needs ≥ --min-sweeps sweeps (with the reference settings)
 //       is written to DIR as a contact-problem dump, at most one per --spacing steps
-//       (--defaults: with the default solver settings instead).
+//       (--defaults: with the default solver settings instead; --tilt: only from the pile's angle
+//       up to the avalanche at 0.001°/step, then its flow, as the tilt protocol).
 //   hard_problems compare DIR...   solves every dump of the directories with each method and
 //       appends one row per (problem, method) to bench/results/<machine>_hard_problems.csv.
 #include <fmt/core.h>
@@ -34,6 +35,7 @@ using Clock = std::chrono::steady_clock;
 // that were hard for the engine as it was.
 SolverSettings reference_nlgs() {
   SolverSettings s;
+  s.method = SolverMethod::nlgs;
   s.cadence = CheckCadence::fixed;
   s.check_every = 10;
   s.order = SweepOrder::forward;
@@ -82,7 +84,7 @@ void phase(World& w, MoreauJean& mj, StepSettings s, const std::string& tag, dou
 }
 
 int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spacing, bool defaults,
-            bool accelerated) {
+            bool accelerated, bool tilt) {
   World w = read_snapshot(pile).world;
   fs::create_directories(out);
   StepSettings s = paper_step_settings(2e-3);
@@ -94,11 +96,17 @@ int harvest(const fs::path& pile, const fs::path& out, int min_sweeps, int spaci
   Harvest h{out, min_sweeps, spacing};
   MoreauJean mj;
   const auto never = [](double) { return false; };
+  bool flowing = false;
+  if (tilt) {  // the tilt protocol: from the pile as it is up to the avalanche, then its flow
+    phase(w, mj, s, "tilt", 0.001, 40000, h, [&](double ek) { return flowing = ek > 1e-2; });
+    if (flowing) phase(w, mj, s, "flow", 0.0, 8000, h, [](double ek) { return ek < 1e-6; });
+    fmt::print("{} problems in {}\n", h.saved, out.string());
+    return 0;
+  }
   phase(w, mj, s, "load", 0.001, 18000, h, never);
   const World at_18 = w;
   phase(w, mj, s, "reversal", -0.001, 2000, h, never);
   w = at_18;
-  bool flowing = false;
   phase(w, mj, s, "onset", 0.001, 12000, h, [&](double ek) { return flowing = ek > 1e-2; });
   if (flowing) phase(w, mj, s, "flow", 0.0, 8000, h, [](double ek) { return ek < 1e-6; });
   fmt::print("{} problems in {}\n", h.saved, out.string());
@@ -147,6 +155,12 @@ std::vector<Method> methods() {
   SolverSettings accelerated_adaptive = adaptive;
   accelerated_adaptive.method = SolverMethod::accelerated;
   m.push_back({"accelerated10_adaptive", accelerated_adaptive});
+  m.push_back({"defaults", SolverSettings{}});  // the engine's: accelerated, adaptive, backward
+  // The fallback's sweeps alone, from the warm start: backward, under-relaxed, a check every 10.
+  SolverSettings damped = reference_nlgs();
+  damped.order = SweepOrder::backward;
+  damped.relaxation = 0.8;
+  m.push_back({"backward_fixed10_w0.8", damped});
   return m;
 }
 
@@ -277,6 +291,8 @@ int main(int argc, char** argv) {
   bool accelerated = false;
   h->add_flag("--accelerated", accelerated,
               "step with the accelerated method and the adaptive check (finds its hard steps)");
+  bool tilt = false;
+  h->add_flag("--tilt", tilt, "only tilt from the pile's angle up to the avalanche and its flow");
   std::vector<fs::path> dirs;
   std::string machine = host_name();
   fs::path results_dir = fs::path(UNJAM_SOURCE_DIR) / "bench" / "results";
@@ -288,6 +304,6 @@ int main(int argc, char** argv) {
   c->add_option("--only", only, "compare only these methods (and the first, nlgs_fixed10)")
       ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
-  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults, accelerated);
+  if (h->parsed()) return harvest(pile, out, min_sweeps, spacing, defaults, accelerated, tilt);
   return compare(dirs, results_dir / (machine + "_hard_problems.csv"), repeats, only);
 }

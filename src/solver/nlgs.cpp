@@ -378,11 +378,26 @@ void recompute_velocities(ContactProblem& p, const SolverWorkspace& ws) {
                            p.bodies.data());
 }
 
-// The impulses where the momentum starts, and back there for the fallback. The plain sweeps
-// take over from there rather than from where the momentum stopped: on a problem captured in a
-// tilt (bench/hard_problems harvest --accelerated) the plain sweeps converge in 1100 sweeps from
-// the warm start, but cycle (the ratio between 1.3 and 4, period ~1100 sweeps, for 9000 sweeps)
-// from the impulses the momentum left after its 1000 sweeps.
+// The fallback, when the momentum spent its budget without convergence: plain sweeps from the
+// best iterate (the lowest check ratio seen: the impulses where the momentum started, with the
+// ratio of the last check before, or those of a check during the momentum), under-relaxed by
+// kFallbackRelaxation, with a check every check_every sweeps whatever the cadence.
+//   Why. On such steps the momentum's ratio wanders between 2 and 10 for its 1000 sweeps without
+// settling, and Gauss–Seidel itself converges slowly or cycles there: the plain sweeps from where
+// the momentum stopped cycle (ratio 1.3–4, for 9000 sweeps), and a check far apart (the adaptive
+// cadence waits up to sweeps/8) misses the sweeps where a slow cycle dips under the criterion.
+// Under-relaxation R ← ω R_local + (1 − ω) R keeps the fixed points and damps the cycles.
+// Measured on the 18 steps of 8 quick-preset tilts (1000 disks, bench/hard_problems harvest
+// --defaults --tilt) that did not converge in 10 000 sweeps (plain NLGS, forward and a check
+// every 10 sweeps, fails 10 of them): from the momentum's start with the adaptive cadence (the
+// former fallback) 18 fail; from the best iterate, a check every 10 sweeps, ω = 1: 12; ω = 0.8:
+// 7 (on 7 of them ω = 0.8, 0.7, 0.6, 0.5: 1, 2, 2, 1 fail). On 61 steps that reached the fallback
+// and converged, mean sweeps 1982 → 1147. The 56 hard problems of a 4000-disk pile never reach
+// it. A smaller budget (300, 500 accelerated sweeps) makes these fallback steps cheaper (552,
+// 687 sweeps) but the 4000-disk problems dearer (378, 300 sweeps instead of 249): kept at 1000.
+constexpr double kFallbackRelaxation = 0.8;
+
+// The impulses of the best iterate, kept for the fallback.
 template <int W>
 void save_impulses(SolverWorkspace& ws) {
   const ContactPacket<W>* packed = packets<W>(ws).data();
@@ -402,6 +417,28 @@ void restore_impulses(SolverWorkspace& ws) {
       packed[q].rt[l] = ws.momentum_start[2 * W * q + W + l];
     }
 }
+
+// Which iterate the fallback starts from (see kFallbackRelaxation): the lowest check ratio seen
+// since the momentum started, its impulses in ws.momentum_start.
+class BestIterate {
+ public:
+  // The last check before the momentum: its ratio stands for the impulses where it starts.
+  void before_start(double ratio) { ratio_ = ratio; }
+  template <int W>
+  void start(SolverWorkspace& ws) {
+    save_impulses<W>(ws);
+  }
+  // A check during the momentum (on R_k, before its extrapolation).
+  template <int W>
+  void checked(double ratio, SolverWorkspace& ws) {
+    if (!(ratio < ratio_)) return;
+    ratio_ = ratio;
+    save_impulses<W>(ws);
+  }
+
+ private:
+  double ratio_ = std::numeric_limits<double>::infinity();
+};
 
 // The solve on packets of width W: schedule, pack, warm start, sweeps and checks, unpack.
 template <int W>
@@ -426,6 +463,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   CheckSchedule cadence(s);
   Momentum<W> momentum(ws.momentum_impulses, ws.momentum_bodies);
   bool exact_velocities = true;  // v = v_free + M⁻¹ H R as the sweeps keep it
+  bool fallen_back = false;      // the budget is spent: plain sweeps from the best iterate
+  BestIterate best;
   const auto accelerating = [&] {
     return accelerated && stats.sweeps >= s.accelerate_after &&
            stats.accelerated_sweeps < s.accelerate_sweeps;
@@ -440,7 +479,7 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
         momentum.reset();  // its R_{k−1} is by lane of the old layout
       }
       if (accelerating()) {
-        if (stats.accelerated_sweeps == 0) save_impulses<W>(ws);
+        if (stats.accelerated_sweeps == 0) best.start<W>(ws);
         momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
         ++stats.accelerated_sweeps;
         exact_velocities = false;
@@ -448,8 +487,10 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
         restore_impulses<W>(ws);
         recompute_velocities<W>(p, ws);
         exact_velocities = true;
+        fallen_back = true;
       }
-      sweep_packets<W>(packed, ws.packet_count, p.bodies.data(), s.relaxation,
+      sweep_packets<W>(packed, ws.packet_count, p.bodies.data(),
+                       fallen_back ? kFallbackRelaxation * s.relaxation : s.relaxation,
                        backward_sweep(s.order, stats.sweeps));
     }
     const auto t1 = Clock::now();
@@ -468,10 +509,13 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     if (stats.converged) break;
     const double ratio = criterion_ratio(stats.norms, s.norm);
     wait = cadence.next_wait(stats.sweeps, ratio);
+    if (accelerated && stats.accelerated_sweeps == 0) best.before_start(ratio);
     if (accelerating()) {  // restarts need checks at a regular pace: every check_every sweeps
       momentum.checked(ratio);
+      if (stats.accelerated_sweeps > 0) best.checked<W>(ratio, ws);
       wait = s.check_every;
     }
+    if (fallen_back) wait = s.check_every;
   }
   if (!exact_velocities) recompute_velocities<W>(p, ws);
   unpack<W>(ws, p, stats);

@@ -40,9 +40,10 @@ enum class SweepOrder { forward, backward, symmetric };
 // (κ ∝ layers²): on 56 hard problems of a 4000-disk pile 259 sweeps instead of 1216
 // (bench/hard_problems, accelerate_after = 10). The law and the criterion are the NLGS's.
 // After `accelerate_sweeps` accelerated sweeps without convergence (the hard problems need up to
-// 880) the plain sweeps take over from the impulses where the momentum started, with exactly
-// recomputed velocities (the fallback: the NLGS's solve, late by the budget); before a
-// converged solve returns, the velocities are recomputed as v_free + M⁻¹ H R and checked again.
+// 880) the plain sweeps take over from the best iterate seen (lowest check ratio), with exactly
+// recomputed velocities, under-relaxed (ω = 0.8 relaxation) and checked every check_every sweeps
+// (the fallback, nlgs.cpp); before a converged solve returns, the velocities are recomputed as
+// v_free + M⁻¹ H R and checked again.
 enum class SolverMethod { nlgs, accelerated };
 
 struct SolverSettings {
@@ -102,7 +103,7 @@ struct SolverWorkspace {
   std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
   std::size_t layout_bodies = 0;     // bodies of the last solve
   int layout_lanes = 0;              // W of the layout; 0: none to reuse
-  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum, R where it started.
+  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum, R of the best iterate.
   std::vector<BodyVelocity> free_velocities, momentum_bodies;
   std::vector<double> momentum_impulses, momentum_start;
 };
