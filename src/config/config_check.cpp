@@ -107,6 +107,8 @@ void check_relations(const RunConfig& c, std::vector<ConfigIssue>& issues) {
   if (p.d_max < p.d_min)
     issues.push_back({"pile.d_max", "must be >= pile.d_min (" + number_text(p.d_min) + ")",
                       "pile.d_min", "must be <= pile.d_max (" + number_text(p.d_max) + ")"});
+  if (p.fall_friction < 0 && p.fall_friction != -1)
+    issues.push_back({"pile.fall_friction", "must be -1 (the contact law's mu) or at least 0"});
   const SolverSettings& s = c.solver;
   if (s.max_sweeps < s.check_every)
     issues.push_back({"solver.max_sweeps",

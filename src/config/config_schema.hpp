@@ -119,6 +119,9 @@ void visit_pile_fields(RunConfig& c, V& v) {
   // Random sequential addition of disks jams near a solid fraction of 0.547.
   v.field("column_fraction", c.pile.column_fraction, Limits{0, 0.5, true, false},
           "solid fraction of the loose column the disks start in [-], at most 0.5");
+  v.field("fall_friction", c.pile.fall_friction, Limits{-1, 100},
+          "mu of the fall, grain-grain and grain-wall; the pile settles at it, then again at "
+          "the contact law's mu_grain, mu_wall; -1 = the contact law's mu, one settling [-]");
   v.field("seed", c.pile.seed, non_negative, "seed of the random placement");
   v.field("max_steps", c.pile.max_steps, at_least_one, "cap of the settling [steps]");
 }

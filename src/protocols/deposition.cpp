@@ -82,4 +82,20 @@ World place_disks(const DepositionSettings& s) {
   return world;
 }
 
+std::vector<Segment> deposition_segments(const DepositionSettings& s, const ContactLaw& law) {
+  const Segment settle{SegmentKind::settle, 0.0, 0.0, s.max_steps};
+  const bool own_friction =
+      s.fall_friction >= 0 && (s.fall_friction != law.mu_grain || s.fall_friction != law.mu_wall);
+  if (!own_friction) return {settle};
+  Segment fall = settle;
+  fall.friction = s.fall_friction;
+  return {fall, settle};
+}
+
+ContactLaw segment_law(const Segment& segment, const ContactLaw& law) {
+  ContactLaw during = law;
+  if (segment.friction >= 0) during.mu_grain = during.mu_wall = segment.friction;
+  return during;
+}
+
 }  // namespace unjam

@@ -21,6 +21,7 @@ struct Segment {
   double target_deg = 0.0;         // rotate: target θ_g; avalanche: give-up angle [°]
   double rate_deg_per_step = 0.0;  // rotate, avalanche: |dθ_g| per step [°], > 0
   std::int64_t steps = 0;          // hold: duration; settle: cap [steps]
+  double friction = -1;            // settle: μ of every contact during it; < 0: the law's
 };
 
 // Branch of a sample row: loading when |θ_g| increases, unloading when it decreases.

@@ -21,9 +21,8 @@ std::string resolve_mode(const RunConfig& config, const Snapshot& snap,
 RunState restored_state(const RunConfig& config, const std::vector<std::uint8_t>& bytes,
                         std::size_t segment_count) {
   RunState state = decode_run_state(std::vector<std::uint8_t>(bytes.begin() + 1, bytes.end()));
-  // A run that deposited its pile had a settle segment first; this run, from a file, has not.
-  const bool deposited = bytes[0] != 0;
-  if (deposited && config.pile_file.empty() == false) state.protocol.segment -= 1;
+  // A run that deposited its pile had its settle segments first; this run, from a file, has not.
+  if (!config.pile_file.empty()) state.protocol.segment -= bytes[0];
   if (state.protocol.segment < 0)
     throw ConfigError("", 0, "pile.start",
                       "the snapshot was taken while its pile settled: continue from pile.h5");
@@ -38,13 +37,13 @@ RunState restored_state(const RunConfig& config, const std::vector<std::uint8_t>
 
 }  // namespace
 
-std::vector<std::uint8_t> snapshot_run_state(const RunState& state, bool deposited) {
+std::vector<std::uint8_t> snapshot_run_state(const RunState& state, int deposition_segments) {
   // Only what is a function of the simulation: the output lengths (timing.csv holds wall-clock
   // times) and the snapshot list differ between an interrupted and an uninterrupted run.
   RunState kept = state;
   kept.series_bytes = kept.timing_bytes = 0;
   kept.snapshots.clear();
-  std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(deposited ? 1 : 0)};
+  std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(deposition_segments)};
   const std::vector<std::uint8_t> encoded = encode_run_state(kept);
   bytes.insert(bytes.end(), encoded.begin(), encoded.end());
   return bytes;

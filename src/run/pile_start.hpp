@@ -28,9 +28,10 @@ struct PileStart {
   std::optional<RunState> state;  // the protocol position to restore, if continuing one
 };
 
-// The bytes a run stores in its snapshots (/run/state): whether the run deposited its own pile
-// (its segments begin with a settle segment), then encode_run_state.
-std::vector<std::uint8_t> snapshot_run_state(const RunState& state, bool deposited);
+// The bytes a run stores in its snapshots (/run/state): the number of settle segments its own
+// deposition put before the protocol (0 for a pile file; 1, or 2 with a fall friction), then
+// encode_run_state.
+std::vector<std::uint8_t> snapshot_run_state(const RunState& state, int deposition_segments);
 
 // Reads `pile` and applies config.pile_start; `segment_count` is the number of segments of the
 // starting run (to check a restored position). Throws ConfigError (key pile.start) or IoError.

@@ -20,7 +20,8 @@ std::string describe(const Segment& s) {
       return fmt::format("rotate at {:g}°/step to the avalanche (give up at {:g}°)",
                          s.rate_deg_per_step, s.target_deg);
     case SegmentKind::settle:
-      return "settle (deposition)";
+      return s.friction < 0 ? "settle (deposition)"
+                            : fmt::format("settle (deposition), the fall at mu = {:g}", s.friction);
   }
   return "?";
 }

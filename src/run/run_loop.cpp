@@ -40,9 +40,14 @@ bool crossed(double before, double after, double angle) {
   return (before < angle && after >= angle) || (before > angle && after <= angle);
 }
 
-// The run's own deposition is segment 0; when it is left out of the series, the protocol's
-// segments are counted from 0, as in a run from a pile file, and the settled pile's row (the
-// last of the deposition) is the protocol's first.
+// The segments of the run's own deposition (none for a pile file).
+std::vector<Segment> own_deposition(const RunConfig& c) {
+  return c.pile_file.empty() ? deposition_segments(c.pile, c.contact) : std::vector<Segment>{};
+}
+
+// The run's own deposition is its first segment or two; when it is left out of the series, the
+// protocol's segments are counted from 0, as in a run from a pile file, and the settled pile's
+// row (the last of the deposition) is the protocol's first.
 bool deposition_left_out(const RunConfig& c) {
   return c.pile_file.empty() && !c.output.include_deposition;
 }
@@ -50,8 +55,7 @@ bool deposition_left_out(const RunConfig& c) {
 }  // namespace
 
 std::vector<Segment> run_segments(const RunConfig& c) {
-  std::vector<Segment> segments;
-  if (c.pile_file.empty()) segments.push_back({SegmentKind::settle, 0.0, 0.0, c.pile.max_steps});
+  std::vector<Segment> segments = own_deposition(c);
   for (const Segment& s : build_segments(c.protocol)) segments.push_back(s);
   return segments;
 }
@@ -62,7 +66,8 @@ RunLoop::RunLoop(RunConfig config, RunPaths paths, RunOptions options,
       paths_(std::move(paths)),
       options_(options),
       log_(std::move(log)),
-      protocol_(run_segments(config_), config_.detector, config_.measure) {}
+      protocol_(run_segments(config_), config_.detector, config_.measure),
+      deposition_segments_(static_cast<int>(own_deposition(config_).size())) {}
 
 void RunLoop::start() {
   wall_start_ = wall_seconds();
@@ -71,6 +76,7 @@ void RunLoop::start() {
   else
     start_fresh();
   step_ = step_settings(config_, alert_radius(config_, world_), mean_diameter(config_, world_));
+  law_ = step_.law;
 }
 
 void RunLoop::start_fresh() {
@@ -126,12 +132,14 @@ void RunLoop::take_reference_if_due() {
 }
 
 bool RunLoop::leaves_out_row() const {
-  return deposition_left_out(config_) && protocol_.state().segment == 0 && !protocol_.finished();
+  return deposition_left_out(config_) && protocol_.state().segment < deposition_segments_ &&
+         !protocol_.finished();
 }
 
 std::vector<double> RunLoop::index_columns() const {
   const SampleLabels l = protocol_.labels(world_);
-  const int segment = deposition_left_out(config_) ? std::max(0, l.segment - 1) : l.segment;
+  const int segment =
+      deposition_left_out(config_) ? std::max(0, l.segment - deposition_segments_) : l.segment;
   ColumnRow row(ColumnKind::index);
   row.put("step", static_cast<double>(world_.step));
   row.put("time", world_.time);
@@ -184,7 +192,7 @@ void RunLoop::snapshot_if_due() {
 void RunLoop::write_snapshot(const std::string& stem) {
   state_.protocol = protocol_.state();
   write_snapshot_files(paths_, stem, world_, config_.h, config_.output.pictures,
-                       snapshot_run_state(state_, config_.pile_file.empty()),
+                       snapshot_run_state(state_, deposition_segments_),
                        {config_.output.vtk_lab_frame}, config_.measure);
   state_.snapshots.push_back({world_.step, world_.time, world_.tilt_deg, stem});
   write_collection(paths_, state_.snapshots);
@@ -248,6 +256,7 @@ RunOutcome RunLoop::run() {
     events.before_step(before, protocol_, world_);
     if (!more) break;
     take_reference_if_due();
+    step_.law = segment_law(protocol_.segments()[protocol_.state().segment], law_);
     const ProtocolMarks prepared = protocol_marks(protocol_.state());
     const StepStats st = stepper_.step(world_, step_);
     protocol_.after_step(world_);
@@ -255,7 +264,9 @@ RunOutcome RunLoop::run() {
     state_.max_overlap = std::max(state_.max_overlap, st.max_overlap);
     if (!st.solve.converged) log_unconverged(st);
     // A left-out deposition still gives its last row: the settled pile, the protocol's start.
-    const bool settled = leaves_out_row() && protocol_.segment_over(world_);
+    const bool settled = leaves_out_row() &&
+                         protocol_.state().segment == deposition_segments_ - 1 &&
+                         protocol_.segment_over(world_);
     const bool due = world_.step % config_.output.sample_every == 0;
     if ((due && !leaves_out_row()) || settled) write_sample(&st);
     if (due) write_timing(&st);

@@ -50,16 +50,18 @@ class RunLoop {
   std::shared_ptr<spdlog::logger> log_;
   World world_;
   StepSettings step_;  // derived from config_ once the pile is known (start)
+  ContactLaw law_;     // the contact law of step_ as configured; a segment may change its μ
   MoreauJean stepper_;
   ProtocolRunner protocol_;
   RunState state_;
   std::optional<SeriesWriter> series_, timing_;
   double wall_start_ = 0;            // steady clock [s] at start, for timing.csv
   std::int64_t last_row_step_ = -1;  // the step of the last row of series.csv written here
+  int deposition_segments_;          // the settle segments of the run's own deposition: 0, 1, 2
 };
 
-// The protocol of a run: a settle segment first when it deposits its own pile, then the
-// segments of its protocol preset.
+// The protocol of a run: the settle segments of its deposition first (deposition_segments) when
+// it deposits its own pile, then the segments of its protocol preset.
 std::vector<Segment> run_segments(const RunConfig& config);
 
 }  // namespace unjam

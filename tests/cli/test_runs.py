@@ -5,6 +5,9 @@ import pathlib
 import tempfile
 import unittest
 
+import h5py
+import numpy as np
+
 from unjam_cli import SMALL, read_series, tiny_pile, unjam, write_config
 
 
@@ -35,6 +38,68 @@ class Deposition(unittest.TestCase):
         self.assertLess(s["solid_fraction"], 0.88)
         self.assertGreater(s["coordination"], 2.0)
         self.assertLess(s["coordination"], 4.0)
+
+
+# A frictionless fall (docs/deposition.md), which never comes to rest (E_k stays ~1e-6), cut at
+# 3000 steps, then the settling at the law's mu = 0.5 (capped at 3000 steps too).
+FALL_0 = (("[pile]\n", "[pile]\nfall_friction = 0.0\nmax_steps = 3000\n"),)
+TOL = 1.666e-4  # solver.tol of the defaults
+
+
+def grain_balance(pile_h5):
+    """max over grains of |sum of contact forces + m g| / (m g) and |sum of torques| / (m g r),
+    from the impulses and frames of the pile's last step (the sign conventions of SPEC 2.2: an
+    impulse R_n n + R_t t on b, its opposite on a, a torque -r R_t on both; a >= N is a wall),
+    every force times h, so impulses are compared with m g h; and the contacts' mu, R_n, R_t."""
+    with h5py.File(pile_h5, "r") as f:
+        d = {k: f[f"disks/{k}"][()] for k in ("m", "r")}
+        c = {k: f[f"contacts/{k}"][()] for k in ("a", "b", "nx", "ny", "rn", "rt", "ra", "rb", "mu")}
+        g, h = f.attrs["gravity"], f.attrs["h"]
+    n = len(d["m"])
+    px = c["rn"] * c["nx"] - c["rt"] * c["ny"]
+    py = c["rn"] * c["ny"] + c["rt"] * c["nx"]
+    fx, fy, torque = np.zeros(n), -d["m"] * g * h, np.zeros(n)
+    grain = c["a"] < n
+    np.add.at(fx, c["b"], px)
+    np.add.at(fy, c["b"], py)
+    np.add.at(torque, c["b"], -c["rb"] * c["rt"])
+    np.subtract.at(fx, c["a"][grain], px[grain])
+    np.subtract.at(fy, c["a"][grain], py[grain])
+    np.add.at(torque, c["a"][grain], -c["ra"][grain] * c["rt"][grain])
+    mgh = d["m"] * g * h
+    return np.max(np.hypot(fx, fy) / mgh), np.max(np.abs(torque) / (mgh * d["r"])), c
+
+
+class FallFriction(unittest.TestCase):
+    def test_fall_friction_equal_to_mu_gives_the_default_pile(self):
+        # With fall_friction = mu_grain = mu_wall there is nothing to switch: one settling, the
+        # default's segments, the same bytes (docs/deposition.md).
+        run, _ = tiny_pile(1, (("[pile]\n", "[pile]\nfall_friction = 0.5\n"),))
+        self.assertEqual(summary(run)["hash"], summary(tiny_pile(1)[0])["hash"])
+
+    def test_frictionless_fall_settles_again_at_the_laws_mu_in_balance(self):
+        run, pile = tiny_pile(1, FALL_0)
+        s, rows = summary(run), read_series(run)
+        self.assertNotEqual(s["hash"], summary(tiny_pile(1)[0])["hash"])
+        # Two settle segments: 0, the fall at mu = 0, ended by its cap after exactly 3000 steps
+        # (the first row of segment 1 is the first sample after: step 3005 at sample_every = 5),
+        # then 1 at mu = 0.5, ended by the rest criterion of SPEC 3 (E_k < 1e-8 for 1000
+        # consecutive steps) before its cap.
+        segments = [r["segment"] for r in rows]
+        self.assertEqual(sorted(set(segments)), [0, 1])
+        self.assertEqual(rows[segments.index(1)]["step"], 3005)
+        self.assertLess(rows[-1]["step"], 6000)
+        self.assertLess(rows[-1]["ek"], 1e-8)
+        self.assertLess(s["max_overlap"], 1e-3)  # SPEC 2.3, in mean diameters
+        force, torque, c = grain_balance(pile)
+        # The final contacts carry the law's mu, not the fall's, and obey its Coulomb cone
+        # (exact projection, to rounding).
+        np.testing.assert_array_equal(c["mu"], 0.5)
+        self.assertTrue(np.all(np.abs(c["rt"]) <= 0.5 * c["rn"] * (1 + 1e-12)))
+        # At rest each grain's net impulse is its m dv, which the solver leaves below 16.666 tol
+        # of the typical |W R| ~ g h (QM/16, the bound of tests/solver/pile_test.cpp).
+        self.assertLess(force, 16.666 * TOL)
+        self.assertLess(torque, 16.666 * TOL)
 
 
 class Tilt(unittest.TestCase):

@@ -24,7 +24,7 @@ const BadInput bad_inputs[] = {
      "contact, time, solver, protocol, detector, measure, output"},
     {"[pile.extra]\nx = 1\n",
      "error: bad.toml:1: pile.extra: unknown key; expected one of: file, start, disks, d_min, "
-     "d_max, density, box_length, column_fraction, seed, max_steps"},
+     "d_max, density, box_length, column_fraction, fall_friction, seed, max_steps"},
     // Wrong TOML types.
     {"[pile]\ndisks = \"many\"\n",
      "error: bad.toml:2: pile.disks: expected an integer, got a string"},
@@ -45,6 +45,10 @@ const BadInput bad_inputs[] = {
     {"[pile]\ndisks = 3000000000\n", "error: bad.toml:2: pile.disks: must be <= 2147483647"},
     {"[pile]\nseed = -1\n", "error: bad.toml:2: pile.seed: must be >= 0"},
     {"[pile]\nmax_steps = 0\n", "error: bad.toml:2: pile.max_steps: must be >= 1"},
+    {"[pile]\nfall_friction = -2\n", "error: bad.toml:2: pile.fall_friction: must be in [-1, 100]"},
+    // -1 is the only negative value: "the contact law's mu" (config_limits.cpp).
+    {"[pile]\nfall_friction = -0.5\n",
+     "error: bad.toml:2: pile.fall_friction: must be -1 (the contact law's mu) or at least 0"},
     {"[contact]\nmu_grain = -0.1\n", "error: bad.toml:2: contact.mu_grain: must be >= 0"},
     {"[contact]\n\nmu_wall = -1\n", "error: bad.toml:3: contact.mu_wall: must be >= 0"},
     {"[time]\nh = 0\n", "error: bad.toml:2: time.h: must be > 0"},

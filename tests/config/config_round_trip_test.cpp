@@ -37,6 +37,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.pile.density, b.pile.density);
   EXPECT_EQ(a.pile.box_length, b.pile.box_length);
   EXPECT_EQ(a.pile.column_fraction, b.pile.column_fraction);
+  EXPECT_EQ(a.pile.fall_friction, b.pile.fall_friction);
   EXPECT_EQ(a.pile.seed, b.pile.seed);
   EXPECT_EQ(a.pile.max_steps, b.pile.max_steps);
   EXPECT_EQ(a.h, b.h);
@@ -186,7 +187,8 @@ RunConfig awkward_config() {
             77.7,
             0.123456789012345678,
             9223372036854775807u,
-            1};
+            1,
+            1.0 / 7.0};
   c.h = 1e-4 / 3;
   c.theta = 0.5000000000000001;
   c.contact.mu_grain = 0.3;

@@ -1,10 +1,13 @@
 // Placement of a pile's disks (SPEC §3): a function of the seed alone, without overlap, inside
-// the box, diameters in [d_min, d_max], numbered from the bottom up.
+// the box, diameters in [d_min, d_max], numbered from the bottom up; and the settle segments of
+// a deposition, with or without a fall friction.
 #include "deposition.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "broad_phase.hpp"
 
@@ -62,6 +65,51 @@ TEST(PlaceDisks, ColumnHoldsTheRequestedFraction) {
   const double height = area / (s.column_fraction * w.box.length);
   EXPECT_LE(top, height + 1e-12);
   EXPECT_GT(top, height - s.d_max);
+}
+
+// The settle segments follow the rule of deposition.hpp: a fall friction adds a fall at that μ
+// before the settling at the law's μ, unless it is the law's μ for both kinds of contact (the
+// same pile as without it, bit for bit, since the segments are the same).
+TEST(DepositionSegments, AFallFrictionOtherThanTheLawsAddsAFallBeforeTheSettling) {
+  DepositionSettings s;
+  s.max_steps = 1234;
+  ContactLaw law;  // μ = 0.5 grain–grain and grain–wall
+  auto kinds_and_frictions = [&] {
+    std::vector<std::pair<SegmentKind, double>> list;
+    for (const Segment& seg : deposition_segments(s, law)) {
+      EXPECT_EQ(seg.steps, 1234);
+      list.emplace_back(seg.kind, seg.friction);
+    }
+    return list;
+  };
+  using List = std::vector<std::pair<SegmentKind, double>>;
+  const List one{{SegmentKind::settle, -1.0}};
+  EXPECT_EQ(kinds_and_frictions(), one);  // the default, fall_friction = -1
+  s.fall_friction = 0.5;
+  EXPECT_EQ(kinds_and_frictions(), one);
+  s.fall_friction = 0.0;
+  EXPECT_EQ(kinds_and_frictions(), (List{{SegmentKind::settle, 0.0}, {SegmentKind::settle, -1.0}}));
+  s.fall_friction = 0.5;
+  law.mu_wall = 0.3;  // the walls' μ differs from the fall's: the pile must settle again
+  EXPECT_EQ(kinds_and_frictions(), (List{{SegmentKind::settle, 0.5}, {SegmentKind::settle, -1.0}}));
+}
+
+TEST(DepositionSegments, ASegmentsFrictionReplacesBothCoefficientsOnly) {
+  ContactLaw law;
+  law.mu_grain = 0.4;
+  law.mu_wall = 0.3;
+  law.overlap_recovery = 0.02;
+  law.overlap_slop = 1e-7;
+  Segment seg{SegmentKind::settle, 0.0, 0.0, 10};
+  ContactLaw during = segment_law(seg, law);
+  EXPECT_EQ(during.mu_grain, 0.4);
+  EXPECT_EQ(during.mu_wall, 0.3);
+  seg.friction = 0.0;
+  during = segment_law(seg, law);
+  EXPECT_EQ(during.mu_grain, 0.0);
+  EXPECT_EQ(during.mu_wall, 0.0);
+  EXPECT_EQ(during.overlap_recovery, 0.02);
+  EXPECT_EQ(during.overlap_slop, 1e-7);
 }
 
 }  // namespace
