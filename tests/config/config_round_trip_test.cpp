@@ -107,9 +107,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 10 + contact 5 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 11 + contact 5 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
   // + output 8 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 60);
+  EXPECT_EQ(keys, 61);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
