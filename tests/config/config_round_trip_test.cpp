@@ -37,6 +37,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.pile.density, b.pile.density);
   EXPECT_EQ(a.pile.box_length, b.pile.box_length);
   EXPECT_EQ(a.pile.column_fraction, b.pile.column_fraction);
+  EXPECT_EQ(a.pile.fall_friction, b.pile.fall_friction);
   EXPECT_EQ(a.pile.seed, b.pile.seed);
   EXPECT_EQ(a.pile.max_steps, b.pile.max_steps);
   EXPECT_EQ(a.h, b.h);
@@ -106,9 +107,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 10 + contact 5 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 11 + contact 5 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
   // + output 8 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 60);
+  EXPECT_EQ(keys, 61);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
@@ -186,7 +187,8 @@ RunConfig awkward_config() {
             77.7,
             0.123456789012345678,
             9223372036854775807u,
-            1};
+            1,
+            1.0 / 7.0};
   c.h = 1e-4 / 3;
   c.theta = 0.5000000000000001;
   c.contact.mu_grain = 0.3;
