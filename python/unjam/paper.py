@@ -78,16 +78,19 @@ def rotation_direction(theta_g):
 
 
 def slope_through_origin(x, y):
-    """Least-squares b of y = b x [-], NaNs skipped."""
+    """Least-squares b of y = b x [-], NaNs skipped; NaN when no pair is finite."""
     ok = np.isfinite(x) & np.isfinite(y)
+    if not ok.any():
+        return math.nan
     return float(np.sum(x[ok] * y[ok]) / np.sum(x[ok] ** 2))
 
 
-def stress_ratio_slope(series):
-    """a of σ_T/σ_N = a tanθ, least squares through the origin on the first loading."""
+def stress_ratio_slope(series, column="stress_ratio"):
+    """a of σ_T/σ_N = a tanθ, least squares through the origin on the first loading; `column`
+    is the whole pile's ratio or the interior window's (stress_ratio_win)."""
     mask = first_loading(series)
     return slope_through_origin(np.tan(np.deg2rad(series["theta"][mask])),
-                                series["stress_ratio"][mask])
+                                series[column][mask])
 
 
 def residual_stress_ratio(series):
@@ -215,9 +218,15 @@ def critical_density(ctx):
     raise Unavailable("no tilt, large_cycle or cycle18 runs")
 
 
-def stress_slope(ctx):
-    protocol, runs = ctx.runs("cycle18", "cycle10", "tilt")
-    return over_piles(runs, lambda run: stress_ratio_slope(run.series), protocol)
+def stress_slope(column):
+    """a per pile from the σ_T/σ_N of `column`; runs written before the column existed have
+    none (Unavailable)."""
+    def compute(ctx):
+        protocol, runs = ctx.runs("cycle18", "cycle10", "tilt")
+        if any(column not in run.series for run in runs):
+            raise Unavailable(f"no {column} column in the {protocol} series (an older unjam)")
+        return over_piles(runs, lambda run: stress_ratio_slope(run.series, column), protocol)
+    return compute
 
 
 def for_cycles(protocol, function):
@@ -312,6 +321,7 @@ BANDS = {
     "avalanche angle θ_a": (19.5, 22.5),
     "maximal density of critical contacts ν_c": (6.0, 10.0),
     "a in σ_T/σ_N ≈ a tanθ (first loading)": (0.7, 0.9),
+    "a in σ_T/σ_N ≈ a tanθ (first loading), interior window": (0.7, 0.9),
     "Ψ at large inclination θ > 0": (-50.0, -40.0),
     "Ψ at large inclination θ < 0": (40.0, 50.0),
     "fabric anisotropy Λ, small cycles": (0.03, 0.07),
@@ -366,8 +376,12 @@ QUANTITIES = [
     Quantity("maximal density of critical contacts ν_c", "≈ 8 %", critical_density,
              "maximum of the slide-averaged ensemble ν on the first loading (tilt); spread: "
              "std over piles at that sample", 100, "%"),
-    Quantity("a in σ_T/σ_N ≈ a tanθ (first loading)", "0.8", stress_slope,
+    Quantity("a in σ_T/σ_N ≈ a tanθ (first loading)", "0.8", stress_slope("stress_ratio"),
              "per pile, least squares of σ_T/σ_N = a tanθ through 0 on the first loading"),
+    Quantity("a in σ_T/σ_N ≈ a tanθ (first loading), interior window", "0.8",
+             stress_slope("stress_ratio_win"),
+             "the same fit of the window stress: the grains at least measure.window_margin d̄ "
+             "from the side walls, the floor and the surface profile (stress_ratio_win)"),
     Quantity("Ψ at large inclination θ > 0", "→ −45°", psi_limit(+1),
              "per pile, mean Ψ for θ_g ≥ θ_rev − 1°", 1, "°"),
     Quantity("Ψ at large inclination θ < 0", "→ +45°", psi_limit(-1),

@@ -126,7 +126,7 @@ void check_relations(const RunConfig& c, std::vector<ConfigIssue>& issues) {
          "must be < detector.avalanche_energy (" + number_text(d.avalanche_energy) + ")",
          "detector.avalanche_energy",
          "must be > detector.rest_energy (" + number_text(d.rest_energy) + ")"});
-  // The surface fit and the solid-fraction window need room between their wall margins.
+  // The surface fit and the interior windows need room between their wall margins.
   for (const auto& [key, margin] :
        {std::pair{"measure.surface_wall_margin", c.measure.surface_wall_margin},
         std::pair{"measure.window_margin", c.measure.window_margin}}) {

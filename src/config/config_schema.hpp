@@ -214,7 +214,8 @@ void visit_measure_fields(RunConfig& c, V& v) {
   v.field("surface_wall_margin", m.surface_wall_margin, non_negative,
           "surface fit: bins at least this far from the walls [mean diameters]");
   v.field("window_margin", m.window_margin, non_negative,
-          "solid-fraction window: this far from walls, floor, surface [mean diameters]");
+          "interior windows of C and of the *_win stress: this far from the walls, "
+          "the floor and the surface [mean diameters]");
 }
 
 template <class V>

@@ -1,6 +1,7 @@
 #include "sample.hpp"
 
 #include <array>
+#include <limits>
 #include <string_view>
 
 #include "coordination.hpp"
@@ -9,6 +10,7 @@
 #include "energy.hpp"
 #include "networks.hpp"
 #include "series_columns.hpp"
+#include "stress.hpp"
 
 namespace unjam {
 namespace {
@@ -18,6 +20,25 @@ void put_network(ColumnRow& row, const NetworkObservables& o, std::string_view s
   row.put(std::string("psi") += suffix, o.surface.psi_deg);
   row.put(std::string("phi") += suffix, o.fabric_deg);
   row.put(std::string("lambda") += suffix, o.anisotropy);
+}
+
+// The window stress columns (docs/observables.md), NaN when the window holds no grain.
+void put_window(ColumnRow& row, const World& w, double h, const FreeSurface& surface, Vec2 n_s,
+                const MeasureSettings& s) {
+  const StressWindow window =
+      stress_window(w.disks, w.box, surface, s.window_margin * w.disks.mean_diameter());
+  const Tensor2 sigma = grain_stress(w, h, window.area, window.inside);
+  const SurfaceStress on_surface = surface_stress(sigma, n_s);
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const bool empty = window.grains == 0;
+  row.put("sigma_xx_win", empty ? none : sigma.xx);
+  row.put("sigma_yy_win", empty ? none : sigma.yy);
+  row.put("sigma_xy_win", empty ? none : sigma.xy);
+  row.put("sigma_n_win", empty ? none : on_surface.normal);
+  row.put("sigma_t_win", empty ? none : on_surface.shear);
+  row.put("stress_ratio_win", empty ? none : on_surface.ratio);
+  row.put("psi_win", empty ? none : on_surface.psi_deg);
+  row.put("volume_win", window.area);
 }
 
 }  // namespace
@@ -49,6 +70,7 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
   row.put("sigma_t", all.surface.shear);
   row.put("stress_ratio", all.surface.ratio);
   row.put("psi", all.surface.psi_deg);
+  put_window(row, w, h, surface, n_s, s);
   row.put("fabric_xx", all.fabric.xx);
   row.put("fabric_yy", all.fabric.yy);
   row.put("fabric_xy", all.fabric.xy);

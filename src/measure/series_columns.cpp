@@ -10,7 +10,7 @@ constexpr ColumnKind I = ColumnKind::index;
 constexpr ColumnKind O = ColumnKind::observable;
 constexpr ColumnKind S = ColumnKind::solver;
 
-constexpr std::array<SeriesColumn, 50> kColumns{{
+constexpr std::array<SeriesColumn, 58> kColumns{{
     {"step", "-", I},
     {"time", "s", I},
     {"theta_g", "deg", I},
@@ -29,6 +29,14 @@ constexpr std::array<SeriesColumn, 50> kColumns{{
     {"sigma_t", "Pa", O},
     {"stress_ratio", "-", O},
     {"psi", "deg", O, true},
+    {"sigma_xx_win", "Pa", O},  // the window stress: grains away from walls, floor, surface
+    {"sigma_yy_win", "Pa", O},
+    {"sigma_xy_win", "Pa", O},
+    {"sigma_n_win", "Pa", O},
+    {"sigma_t_win", "Pa", O},
+    {"stress_ratio_win", "-", O},
+    {"psi_win", "deg", O, true},
+    {"volume_win", "m^2", O},
     {"fabric_xx", "-", O},
     {"fabric_yy", "-", O},
     {"fabric_xy", "-", O},

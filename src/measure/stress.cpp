@@ -10,6 +10,12 @@ Tensor2 love_weber_stress(const World& w, double h, double volume,
   return (-1.0 / volume) * symmetric_part(contact_moment(w, h, mask));
 }
 
+Tensor2 grain_stress(const World& w, double h, double volume,
+                     std::span<const std::uint8_t> inside) {
+  if (volume <= 0) return {};
+  return (-1.0 / volume) * symmetric_part(grain_moment(w, h, inside));
+}
+
 SurfaceStress surface_stress(const Tensor2& sigma, Vec2 n_s) {
   const Tensor2 s = symmetric_part(sigma);
   const Vec2 traction = apply(s, n_s);

@@ -18,6 +18,13 @@ namespace unjam {
 Tensor2 love_weber_stress(const World& world, double h, double volume,
                           std::span<const std::uint8_t> mask = {});
 
+// σ of a representative volume: the grains p with inside[p] != 0 (one flag per disk), each
+// with all its contacts, over their region's area V [m²] (docs/observables.md, window stress):
+//   σ = −(1/V) sym Σ_{p inside} Σ_{c ∈ p} f_c ⊗ (x_c − x_p)   [Pa]
+// Every grain inside gives love_weber_stress over the same V.
+Tensor2 grain_stress(const World& world, double h, double volume,
+                     std::span<const std::uint8_t> inside);
+
 // The stress seen from the free surface of normal n_S (box frame, unit):
 //   σ_N = n_S·σ n_S;  σ_T = −t_S·σ n_S with t_S = (n_S,y, −n_S,x), so that σ_T/σ_N > 0 for θ > 0
 //   (|σ_T| = |σ n_S − σ_N n_S|, the paper's norm); Ψ = angle of the major principal axis from

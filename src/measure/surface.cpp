@@ -55,7 +55,7 @@ FreeSurface free_surface(const Disks& d, const Box& box, const MeasureSettings& 
   f.height.assign(bins, 0.0);
   f.top_disk.assign(bins, -1);
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const int k = std::clamp(static_cast<int>(d.x[i] / f.bin_width), 0, bins - 1);
+    const int k = profile_bin(f, d.x[i]);
     const double top = d.y[i] + d.r[i];
     if (f.top_disk[k] < 0 || top > f.height[k]) {
       f.height[k] = top;
@@ -67,6 +67,10 @@ FreeSurface free_surface(const Disks& d, const Box& box, const MeasureSettings& 
   f.mean_height = sum / bins;
   fit_surface_line(f, box.length, s.surface_wall_margin * dbar);
   return f;
+}
+
+int profile_bin(const FreeSurface& f, double x) {
+  return std::clamp(static_cast<int>(x / f.bin_width), 0, static_cast<int>(f.height.size()) - 1);
 }
 
 Vec2 surface_normal(const FreeSurface& f) {
@@ -92,6 +96,23 @@ Rect interior_window(const FreeSurface& f, const Box& box, double dbar, const Me
   // The fitted line is straight: its lowest point over [x0, x1] is at one end.
   const double lowest = std::min(f.intercept + f.slope * w.x0, f.intercept + f.slope * w.x1);
   w.y1 = lowest - m;
+  return w;
+}
+
+StressWindow stress_window(const Disks& d, const Box& box, const FreeSurface& f, double m) {
+  StressWindow w;
+  w.inside.assign(d.size(), 0);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const bool in = d.x[i] >= m && d.x[i] <= box.length - m && d.y[i] >= m &&
+                    d.y[i] <= f.height[profile_bin(f, d.x[i])] - m;
+    w.inside[i] = in ? 1 : 0;
+    w.grains += in ? 1 : 0;
+  }
+  for (std::size_t k = 0; k < f.height.size(); ++k) {
+    const double x0 = std::max(static_cast<double>(k) * f.bin_width, m);
+    const double x1 = std::min(static_cast<double>(k + 1) * f.bin_width, box.length - m);
+    if (x1 > x0 && f.height[k] > 2 * m) w.area += (x1 - x0) * (f.height[k] - 2 * m);
+  }
   return w;
 }
 

@@ -8,6 +8,18 @@
 
 namespace unjam {
 
+std::string_view onset_rule_name(OnsetRule rule) {
+  switch (rule) {
+    case OnsetRule::none:
+      return "none";
+    case OnsetRule::energy:
+      return "energy";
+    case OnsetRule::displacement:
+      return "displacement";
+  }
+  return "?";
+}
+
 ProtocolRunner::ProtocolRunner(std::vector<Segment> segments, DetectorSettings detector,
                                MeasureSettings measure)
     : segments_(std::move(segments)), detector_(detector), measure_(measure) {
@@ -143,6 +155,8 @@ void ProtocolRunner::watch_avalanche(const World& world, double ek) {
       state_.theta_a = world.tilt_deg;
       state_.onset_step = world.step;
       state_.onset_slope = slope;
+      state_.onset_rule = energetic ? OnsetRule::energy : OnsetRule::displacement;
+      state_.onset_ek = ek;
     }
     return;
   }
@@ -158,6 +172,8 @@ void ProtocolRunner::watch_avalanche(const World& world, double ek) {
   state_.segment_step = 0;
   state_.segment_start_deg = world.tilt_deg;
   state_.theta_a = std::numeric_limits<double>::quiet_NaN();
+  state_.onset_rule = OnsetRule::none;
+  state_.onset_ek = std::numeric_limits<double>::quiet_NaN();
   mark_surface(world);
 }
 

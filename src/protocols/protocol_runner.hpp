@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 #include "measure_settings.hpp"
@@ -12,6 +13,12 @@
 #include "world.hpp"
 
 namespace unjam {
+
+// The rule of SPEC §4 that found the avalanche onset: E_k above avalanche_energy and rising
+// (energy, which wins when both hold at the same step), or the median surface grain moving by
+// avalanche_displacement·d̄ within avalanche_window steps (displacement).
+enum class OnsetRule : std::uint8_t { none, energy, displacement };
+std::string_view onset_rule_name(OnsetRule rule);  // "none", "energy", "displacement"
 
 struct ProtocolState {
   int segment = 0;                 // index of the current segment
@@ -24,10 +31,12 @@ struct ProtocolState {
   bool at_rest = false;            // the current avalanche or settle segment has come to rest
   std::int64_t calm_steps = 0;     // consecutive steps below the settle threshold
   double ek_previous = 0.0;        // E_k per grain at the previous step
-  double theta_a = std::numeric_limits<double>::quiet_NaN();  // avalanche angle [°]
-  double theta_r = std::numeric_limits<double>::quiet_NaN();  // repose angle [°]
-  std::int64_t onset_step = -1;                               // world step of the avalanche onset
-  double onset_slope = 0.0;                                   // pile slope θ at the onset [°]
+  double theta_a = std::numeric_limits<double>::quiet_NaN();   // avalanche angle [°]
+  double theta_r = std::numeric_limits<double>::quiet_NaN();   // repose angle [°]
+  std::int64_t onset_step = -1;                                // world step of the avalanche onset
+  double onset_slope = 0.0;                                    // pile slope θ at the onset [°]
+  OnsetRule onset_rule = OnsetRule::none;                      // the rule that fired
+  double onset_ek = std::numeric_limits<double>::quiet_NaN();  // E_k at the onset [m̄ |g| d̄]
   int rearrangements = 0;                   // events with a slope drop below avalanche_min_drop
   std::vector<std::int32_t> surface_disks;  // surface grains at the start of the window
   std::vector<double> surface_x0, surface_y0;

@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-
-#include "energy.hpp"
 #include "run_files.hpp"
 
 namespace unjam {
@@ -28,8 +25,7 @@ std::string describe(const Segment& s) {
 }  // namespace
 
 ProtocolMarks protocol_marks(const ProtocolState& s) {
-  return {s.segment, s.segment_step >= 0, s.avalanching, s.at_rest,
-          s.done,    s.rearrangements,    s.ek_previous};
+  return {s.segment, s.segment_step >= 0, s.avalanching, s.at_rest, s.done, s.rearrangements};
 }
 
 void RunEvents::before_step(const ProtocolMarks& before, const ProtocolRunner& runner,
@@ -43,7 +39,7 @@ void RunEvents::before_step(const ProtocolMarks& before, const ProtocolRunner& r
 void RunEvents::after_step(const ProtocolMarks& before, const ProtocolRunner& runner,
                            const World& world) {
   const ProtocolState& now = runner.state();
-  if (!before.avalanching && now.avalanching) onset(before, runner, world);
+  if (!before.avalanching && now.avalanching) onset(runner, world);
   if (now.rearrangements > before.rearrangements)
     log_->info("rearrangement at step {} (θg {:.4f}°): slope drop below {:g}°, rotation resumes",
                world.step, world.tilt_deg, config_.detector.avalanche_min_drop);
@@ -73,19 +69,16 @@ void RunEvents::segment_ended(const ProtocolMarks& before, const ProtocolRunner&
     log_->warn("no avalanche up to θg = {:g}° (theta_max): θ_a, θ_r undefined", seg.target_deg);
 }
 
-// The rule that fired, told apart as the detector does: E_k above the threshold and rising,
-// else the surface grains' median displacement.
-void RunEvents::onset(const ProtocolMarks& before, const ProtocolRunner& runner,
-                      const World& world) {
-  const double ek = kinetic_energy_per_grain(world.disks, world.gravity);
+// The rule that fired, as the detector recorded it.
+void RunEvents::onset(const ProtocolRunner& runner, const World& world) {
+  const ProtocolState& s = runner.state();
   const DetectorSettings& d = config_.detector;
-  const bool energetic = ek > d.avalanche_energy && ek > before.ek_previous;
-  const std::string rule = energetic
+  const std::string rule = s.onset_rule == OnsetRule::energy
                                ? fmt::format("E_k > avalanche_energy = {:g}", d.avalanche_energy)
                                : fmt::format("median surface displacement > {:g} d within {} steps",
                                              d.avalanche_displacement, d.avalanche_window);
   log_->info("avalanche onset at step {}: θ_a = {:.4f}°, rule: {}, E_k = {:.6g} m g d", world.step,
-             runner.state().theta_a, rule, ek);
+             s.theta_a, rule, s.onset_ek);
 }
 
 }  // namespace unjam

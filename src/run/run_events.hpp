@@ -20,7 +20,6 @@ struct ProtocolMarks {
   int segment = 0;
   bool begun = false, avalanching = false, at_rest = false, done = false;
   int rearrangements = 0;
-  double ek_previous = 0.0;
 };
 ProtocolMarks protocol_marks(const ProtocolState& s);
 
@@ -38,7 +37,7 @@ class RunEvents {
  private:
   void segment_began(const ProtocolRunner& runner, const World& world);
   void segment_ended(const ProtocolMarks& before, const ProtocolRunner& runner, const World& world);
-  void onset(const ProtocolMarks& before, const ProtocolRunner& runner, const World& world);
+  void onset(const ProtocolRunner& runner, const World& world);
 
   const RunConfig& config_;
   std::shared_ptr<spdlog::logger> log_;

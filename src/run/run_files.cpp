@@ -80,6 +80,8 @@ void write_summary(const RunPaths& paths, const RunConfig& config, const World& 
       .add("disks", std::to_string(world.disks.size()))
       .add("theta_a", json_number(protocol.theta_a))
       .add("theta_r", json_number(protocol.theta_r))
+      .add("onset_rule", json_string(onset_rule_name(protocol.onset_rule)))
+      .add("onset_ek", json_number(protocol.onset_ek))
       .add("rearrangements", std::to_string(protocol.rearrangements))
       .add("solid_fraction", json_number(pile.solid_fraction))
       .add("coordination", json_number(pile.coordination))

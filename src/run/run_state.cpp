@@ -4,7 +4,9 @@
 
 namespace unjam {
 namespace {
-constexpr std::uint32_t kRunStateVersion = 1;
+// Version 2 added the onset rule and E_k at the onset; a version-1 state (a checkpoint or a
+// pile file of an earlier unjam) still reads, with the rule unknown (none, E_k NaN).
+constexpr std::uint32_t kRunStateVersion = 2;
 
 void put_protocol(ByteWriter& w, const ProtocolState& p) {
   w.put(p.segment);
@@ -26,9 +28,18 @@ void put_protocol(ByteWriter& w, const ProtocolState& p) {
   w.put_vector(p.surface_x0);
   w.put_vector(p.surface_y0);
   w.put(p.done);
+  w.put(static_cast<std::uint8_t>(p.onset_rule));
+  w.put(p.onset_ek);
 }
 
-ProtocolState get_protocol(ByteReader& r) {
+OnsetRule get_onset_rule(ByteReader& r) {
+  const auto rule = r.get<std::uint8_t>();
+  if (rule > static_cast<std::uint8_t>(OnsetRule::displacement))
+    throw ByteStreamError("run state: unknown onset rule");
+  return static_cast<OnsetRule>(rule);
+}
+
+ProtocolState get_protocol(ByteReader& r, std::uint32_t version) {
   ProtocolState p;
   p.segment = r.get<int>();
   p.segment_step = r.get<std::int64_t>();
@@ -49,6 +60,10 @@ ProtocolState get_protocol(ByteReader& r) {
   p.surface_x0 = r.get_vector<double>();
   p.surface_y0 = r.get_vector<double>();
   p.done = r.get<bool>();
+  if (version >= 2) {
+    p.onset_rule = get_onset_rule(r);
+    p.onset_ek = r.get<double>();
+  }
   return p;
 }
 }  // namespace
@@ -78,10 +93,11 @@ std::vector<std::uint8_t> encode_run_state(const RunState& s) {
 
 RunState decode_run_state(const std::vector<std::uint8_t>& bytes) {
   ByteReader r(bytes);
-  if (r.get<std::uint32_t>() != kRunStateVersion)
+  const auto version = r.get<std::uint32_t>();
+  if (version < 1 || version > kRunStateVersion)
     throw ByteStreamError("run state: unknown version");
   RunState s;
-  s.protocol = get_protocol(r);
+  s.protocol = get_protocol(r, version);
   s.series_bytes = r.get<std::uint64_t>();
   s.timing_bytes = r.get<std::uint64_t>();
   s.reference_taken = r.get<bool>();

@@ -122,6 +122,10 @@ class Events(unittest.TestCase):
         self.assertAlmostEqual(float(onset[-1][0]), s["theta_a"], delta=5e-5)
         if onset[-1][1].startswith("E_k"):  # the energy rule: E_k above its threshold 1e-2
             self.assertGreater(float(onset[-1][2]), 1e-2)
+        # the summary records the same onset: its rule and E_k (the log prints 6 digits)
+        self.assertEqual(s["onset_rule"],
+                         "energy" if onset[-1][1].startswith("E_k") else "displacement")
+        self.assertAlmostEqual(s["onset_ek"] / float(onset[-1][2]), 1.0, delta=1e-5)
         rest = re.search(r"rest at step \d+ \(θg \S+\): θ_r = (\S+)°", log)
         self.assertIsNotNone(rest, log)
         self.assertAlmostEqual(float(rest.group(1)), s["theta_r"], delta=5e-5)

@@ -49,6 +49,25 @@ class Tilt(unittest.TestCase):
         self.assertTrue(5 < s["theta_r"] < s["theta_a"] < 40, s)
 
 
+class OnsetRule(unittest.TestCase):
+    def test_summary_names_the_only_rule_that_can_fire(self):
+        # avalanche_energy = 1e9 m g d: no flow of these grains reaches it (it would take
+        # speeds of ~4e4 sqrt(g d)), so the onset must be the displacement rule's; the summary
+        # says so, with the E_k it had then, below that threshold.
+        _, pile = tiny_pile(1, SMALL)
+        with tempfile.TemporaryDirectory() as tmp:
+            config = write_config(tmp, pile, [('preset = "cycle"', 'preset = "tilt"'),
+                                              ("rate = 0.01", "rate = 0.02"),
+                                              ("[measure]\n",
+                                               "[detector]\navalanche_energy = 1e9\n[measure]\n"),
+                                              *SMALL])
+            unjam("run", config, "-o", f"{tmp}/tilt", "-q")
+            s = summary(f"{tmp}/tilt")
+        self.assertTrue(math.isfinite(s["theta_a"]), s)
+        self.assertEqual(s["onset_rule"], "displacement")
+        self.assertTrue(0 <= s["onset_ek"] < 1e9, s)
+
+
 class CycleSchedule(unittest.TestCase):
     def test_theta_g_branch_and_cycle_follow_the_schedule_row_by_row(self):
         _, pile = tiny_pile(1)

@@ -124,9 +124,48 @@ void expect_stress_ratio_and_psi_on_first_loading(World w) {
   EXPECT_LT(tilted.psi_deg, 0.0);
 }
 
+// The window stress (docs/observables.md): at margin 0 the window holds every grain and its area
+// is the pile area, so it is the whole pile's σ (to rounding, 1e-12 of |σ|: the area is summed
+// bin by bin rather than as L × mean h). At margin 2 d̄ (a window 28 d̄ × ≈ 5.4 d̄ of this
+// 9.4 d̄ pile) the grains inside are in balance, so their Love–Weber sum is fixed by the forces
+// on them from the grains across the window's edge and by their weight, as the whole pile's is
+// by the walls and the weight (stress_test derives it); same residual and tolerance as above.
+void expect_window_stress_is_the_piles_at_margin_zero_and_balances_its_edge(const World& w) {
+  const double h = paper_step(w).h;
+  const FreeSurface surface = free_surface(w.disks, w.box, MeasureSettings{});
+  const StressWindow all = stress_window(w.disks, w.box, surface, 0.0);
+  EXPECT_EQ(all.grains, w.disks.size());
+  const Tensor2 pile = love_weber_stress(w, h, pile_volume(surface, w.box));
+  const Tensor2 window = grain_stress(w, h, all.area, all.inside);
+  const double size = std::abs(pile.xx) + std::abs(pile.yy) + std::abs(pile.xy);
+  EXPECT_NEAR(window.xx, pile.xx, 1e-12 * size);
+  EXPECT_NEAR(window.yy, pile.yy, 1e-12 * size);
+  EXPECT_NEAR(window.xy, pile.xy, 1e-12 * size);
+  const StressWindow inner = stress_window(w.disks, w.box, surface, 2 * w.disks.mean_diameter());
+  const int n = static_cast<int>(w.disks.size());
+  Tensor2 external;
+  for (int p = 0; p < n; ++p)
+    if (inner.inside[p]) external += outer(w.disks.m[p] * w.gravity_vector(), w.disks.centre(p));
+  for (const Contact& c : w.contacts) {
+    const bool a_in = c.a < n && inner.inside[c.a], b_in = inner.inside[c.b];
+    if (a_in != b_in)
+      external +=
+          outer(b_in ? contact_force(c, h) : (-1.0) * contact_force(c, h), contact_point(w, c));
+  }
+  const Tensor2 m = grain_moment(w, h, inner.inside);
+  std::printf("window at 2 d: %zu grains, moment yy %.6g vs edge and weight %.6g\n", inner.grains,
+              m.yy, external.yy);
+  ASSERT_GT(inner.grains, 100u);
+  const double scale = std::abs(external.yy);
+  EXPECT_NEAR(m.yy, external.yy, 2e-3 * scale);
+  EXPECT_NEAR(m.xx, external.xx, 2e-3 * scale);
+  EXPECT_NEAR(0.5 * (m.xy + m.yx), 0.5 * (external.xy + external.yx), 2e-3 * scale);
+}
+
 TEST(RealPile, SettledThenTiltedToTenDegrees) {
   const World w = settled_pile();
   expect_walls_carry_weight_and_stress_balances_gravity(w);
+  expect_window_stress_is_the_piles_at_margin_zero_and_balances_its_edge(w);
   expect_stress_ratio_and_psi_on_first_loading(w);
 }
 

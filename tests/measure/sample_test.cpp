@@ -38,6 +38,14 @@ TEST(Sample, ColumnNamesAreTheAgreedOnesInOrder) {
                                              "sigma_t",
                                              "stress_ratio",
                                              "psi",
+                                             "sigma_xx_win",
+                                             "sigma_yy_win",
+                                             "sigma_xy_win",
+                                             "sigma_n_win",
+                                             "sigma_t_win",
+                                             "stress_ratio_win",
+                                             "psi_win",
+                                             "volume_win",
                                              "fabric_xx",
                                              "fabric_yy",
                                              "fabric_xy",
@@ -91,6 +99,29 @@ TEST(Sample, RowHoldsTheObservablesOfTheState) {
   EXPECT_DOUBLE_EQ(column(row, "wall_right_fx"), walls[static_cast<int>(Wall::right)].x);
   EXPECT_DOUBLE_EQ(column(row, "wall_bottom_fy"), walls[static_cast<int>(Wall::bottom)].y);
   EXPECT_EQ(column(row, "ek"), 0.0);  // at rest
+}
+
+// The window columns: at margin 0 the window is the whole pile (every centre lies below its
+// bin's top), so they repeat the pile's stress columns to rounding (the window's area is summed
+// bin by bin: 1e-12 relative); a margin that leaves no grain (5 d̄ from each wall of this
+// 4.5 d̄ box) gives NaN stresses and a zero area, not a zero stress that would read as a value.
+TEST(Sample, WindowColumnsAreThePilesAtMarginZeroAndNaNWhenEmpty) {
+  const World w = test::two_layer_pile(12.0, test::kH);
+  MeasureSettings s;
+  s.window_margin = 0;
+  const std::vector<double> row = measure_sample(w, test::kH, s, {});
+  for (const std::string name : {"sigma_xx", "sigma_yy", "sigma_xy", "sigma_n", "sigma_t",
+                                 "stress_ratio", "psi", "volume"}) {
+    SCOPED_TRACE(name);
+    const double pile = column(row, name);
+    EXPECT_NEAR(column(row, name + "_win"), pile, 1e-12 * std::abs(pile));
+  }
+  s.window_margin = 5;
+  const std::vector<double> empty = measure_sample(w, test::kH, s, {});
+  for (const std::string name : {"sigma_xx_win", "sigma_yy_win", "sigma_xy_win", "sigma_n_win",
+                                 "sigma_t_win", "stress_ratio_win", "psi_win"})
+    EXPECT_TRUE(std::isnan(column(empty, name))) << name;
+  EXPECT_EQ(column(empty, "volume_win"), 0.0);
 }
 
 }  // namespace

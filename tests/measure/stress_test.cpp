@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include "contact_geometry.hpp"
 #include "measure_scenes.hpp"
@@ -148,6 +151,92 @@ TEST(Stress, SingleGrainOnTheFloorUnderTiltedGravity) {
     EXPECT_NEAR(s.psi_deg, -0.5 * theta, 1e-9);
     EXPECT_NEAR(s.normal, w.disks.m[0] * w.gravity * r * std::cos(deg_to_rad(theta)), 1e-15);
   }
+}
+
+// The Love–Weber sum of any set S of grains in balance reduces, as the whole pile's does, to the
+// forces on S from outside it and its weight: Σ_{p∈S} Σ_{c∈p} f_c ⊗ (x_c − x_p) =
+// Σ_{c: one grain p in S} f_p ⊗ x_c + Σ_{p∈S} m_p g ⊗ x_p (a contact inside S cancels at its x_c;
+// f_p is the force on p, wall contacts included). Checked on all 2⁷ subsets of the balanced
+// two-layer pile, the right side from the contact points of the construction; tolerance:
+// rounding relative to one term m g r (1e-12), as above.
+TEST(Stress, GrainMomentOfAnySubsetEqualsItsBoundaryForcesAndWeight) {
+  const World w = test::two_layer_pile(12.0, kH);
+  const int n = static_cast<int>(w.disks.size());
+  const double scale = w.disks.m[0] * w.gravity * w.disks.r[0];
+  for (int subset = 0; subset < (1 << n); ++subset) {
+    std::vector<std::uint8_t> inside(n);
+    for (int p = 0; p < n; ++p) inside[p] = (subset >> p) & 1;
+    Tensor2 expected;
+    for (int p = 0; p < n; ++p)
+      if (inside[p]) expected += outer(w.disks.m[p] * w.gravity_vector(), w.disks.centre(p));
+    for (const Contact& c : w.contacts) {
+      const Vec2 f = (1.0 / kH) * test::frame_force(c, c.rn, c.rt);  // on b
+      const bool a_in = c.a < n && inside[c.a], b_in = inside[c.b];
+      if (a_in == b_in) continue;  // inside S (cancels) or outside it
+      expected += outer(b_in ? f : (-1.0) * f, contact_point(w, c));
+    }
+    SCOPED_TRACE("subset " + std::to_string(subset));
+    expect_tensor_near(grain_moment(w, kH, inside), expected, 1e-12 * scale);
+  }
+}
+
+// Columns of equal disks (radius r, mass m) stacked on the floor in K = 6 bins of width d̄ = 2r,
+// of n_i = 6, 8, 10, 10, 8, 6 disks. Contact j of a column (below its disk j, the floor for
+// j = 0) carries on the disk above it N_j = (n − j) m g up and T_j = (n − j) τ along x. Disk j
+// then has Σ_c f ⊗ (x_c − x_p) with xy = −r (T_j + T_{j+1}), yy = −r (N_j + N_{j+1}) (arms
+// (0, ∓r)), and over the rows j = k … n − k − 1 of a window of margin k d̄ these add up to
+// Σ_{u=k+1}^{n−k} (2u − 1) = n (n − 2k) times −r m g (yy) and −r τ (xy). With
+// S = Σ_columns n_i (n_i − 2k) and V_Ω = Σ_columns 2r (2r n_i − 4r k) over the columns inside:
+//   σ_yy = r m g S / V_Ω,  σ_xy = r τ S / (2 V_Ω),  σ_xx = 0.
+// k = 1: the columns 1–4, S = 48 + 80 + 80 + 48 = 256, V_Ω = 4r² (6 + 8 + 8 + 6) = 112 r², 28
+// disks; k = 0: every disk, S = Σ n_i² = 400, V_Ω = 4r² Σ n_i = 192 r² = V, the whole pile's σ.
+// Tolerance: rounding (1e-12 relative).
+TEST(Stress, WindowOfStackedColumnsInClosedForm) {
+  const double r = 1.25e-3, tau_per_mg = 0.3;
+  const int heights[] = {6, 8, 10, 10, 8, 6};
+  World w;
+  w.box.length = 12 * r;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < heights[i]; ++j)
+      w.disks.add({(2 * i + 1) * r, r + 2 * r * j}, r, test::kRho);
+  // Contacts once every disk is there: a wall's body number is N + wall.
+  for (int i = 0, first = 0; i < 6; first += heights[i++]) {
+    const double mg = w.disks.m[first] * w.gravity, tau = tau_per_mg * mg;
+    for (int j = 0; j < heights[i]; ++j) {
+      const double load = heights[i] - j;
+      Contact c = j == 0 ? test::wall_contact(w, Wall::bottom, first, 0)
+                         : test::pair_contact(w, first + j - 1, first + j, 0);
+      test::set_force(c, {load * tau, load * mg}, kH);
+      w.contacts.push_back(c);
+    }
+  }
+  const double mg = w.disks.m[0] * w.gravity, tau = tau_per_mg * mg;
+  const MeasureSettings settings;
+  const FreeSurface surface = free_surface(w.disks, w.box, settings);
+  const double dbar = w.disks.mean_diameter();
+  struct Case {
+    double margin, sum, area;
+    std::size_t grains;
+  };
+  for (const Case k : {Case{1, 256, 112 * r * r, 28}, Case{0, 400, 192 * r * r, 48}}) {
+    SCOPED_TRACE("margin " + std::to_string(k.margin));
+    const StressWindow window = stress_window(w.disks, w.box, surface, k.margin * dbar);
+    EXPECT_EQ(window.grains, k.grains);
+    EXPECT_NEAR(window.area, k.area, 1e-12 * k.area);
+    const Tensor2 s = grain_stress(w, kH, window.area, window.inside);
+    const double yy = r * mg * k.sum / k.area;
+    EXPECT_NEAR(s.yy, yy, 1e-12 * yy);
+    EXPECT_NEAR(s.xy, r * tau * k.sum / (2 * k.area), 1e-12 * yy);
+    EXPECT_NEAR(s.xx, 0.0, 1e-12 * yy);
+  }
+  const StressWindow all = stress_window(w.disks, w.box, surface, 0.0);
+  const double volume = pile_volume(surface, w.box);
+  expect_tensor_near(grain_stress(w, kH, all.area, all.inside), love_weber_stress(w, kH, volume),
+                     1e-12 * r * mg * 400 / volume);
+  // A margin of 3 d̄ leaves no room between the side margins (L = 6 d̄): no grain, no area.
+  const StressWindow none = stress_window(w.disks, w.box, surface, 3 * dbar);
+  EXPECT_EQ(none.grains, 0u);
+  EXPECT_EQ(none.area, 0.0);
 }
 
 }  // namespace

@@ -126,8 +126,12 @@ TEST(ProtocolRunner, AvalancheOnsetAndRestFromTheEnergy) {
     runner.after_step(w);
     ASSERT_LT(steps, 100);
   }
-  // 5° is reached at step 20 (0.25°/step); E_k = 0.4 > 0.01 and rising there.
+  // 5° is reached at step 20 (0.25°/step); E_k = 0.4 > 0.01 and rising there, and no disk of
+  // the surface has moved (the velocity is set, the position is not): the energy rule, with the
+  // E_k it saw (0.02 × 20, to the rounding of v = √(2 e m g d / m) squared back).
   EXPECT_DOUBLE_EQ(runner.state().theta_a, 5.0);
+  EXPECT_EQ(runner.state().onset_rule, OnsetRule::energy);
+  EXPECT_NEAR(runner.state().onset_ek, 0.4, 1e-12);
   EXPECT_EQ(steps, 40);
   EXPECT_NEAR(runner.state().theta_r, 5.0, 1e-12);
 }
@@ -157,7 +161,12 @@ TEST(ProtocolRunner, SurfaceDisplacementWithinAWindowIsAnOnsetCreepIsNot) {
     for (int s = 0; s < 1000 && runner.prepare_step(w); ++s) {
       for (auto& x : w.disks.x) x += step_per_step * d;  // the whole layer translates downhill
       runner.after_step(w);
-      if (runner.state().avalanching) return s;
+      if (runner.state().avalanching) {
+        // The disks are moved, never given a velocity: E_k = 0, so only this rule can fire.
+        EXPECT_EQ(runner.state().onset_rule, OnsetRule::displacement);
+        EXPECT_EQ(runner.state().onset_ek, 0.0);
+        return s;
+      }
     }
     return -1;
   };
@@ -197,6 +206,9 @@ TEST(ProtocolRunner, EventWithoutSlopeDropIsARearrangementAndTheRotationResumes)
   }
   EXPECT_EQ(runner.state().rearrangements, 1);
   EXPECT_TRUE(std::isnan(runner.state().theta_a));
+  // A rearrangement was not the avalanche: its rule and E_k are forgotten with its θ_a.
+  EXPECT_EQ(runner.state().onset_rule, OnsetRule::none);
+  EXPECT_TRUE(std::isnan(runner.state().onset_ek));
   // θ_g went 0.25 … 5 (20 steps), held at 5 during the burst, then on from 5 to 10.
   EXPECT_EQ(angles.back(), 10.0);
   for (std::size_t k = 1; k < angles.size(); ++k) EXPECT_GE(angles[k], angles[k - 1]);

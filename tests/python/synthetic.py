@@ -17,6 +17,7 @@ RATE = 0.01  # tilt rate [°/step] (10× the paper's, to keep the series short)
 SAMPLE_EVERY = 10  # steps per sample: 0.1° per sample
 STEP = 2e-4  # time step h [s]
 A = 0.8  # σ_T/σ_N = A tanθ on first loading
+A_WINDOW = 0.9  # the same for the interior window's stress (stress_ratio_win)
 RESIDUAL = 0.013  # residual stress ratio after the first loading
 THICKNESS = 35.0  # pile thickness [d̄]
 LENGTH = 120.0  # box length [d̄]
@@ -77,6 +78,7 @@ def _observables(theta, direction, first_loading, offset):
     loading = direction * np.sign(theta) > 0
     value = {"theta": theta + offset * SCALE["theta"]}
     value["stress_ratio"] = A * t - RESIDUAL * direction * after
+    value["stress_ratio_win"] = A_WINDOW * t - RESIDUAL * direction * after
     value["nu"] = np.where(loading, 0.08 * np.clip(np.abs(theta) / THETA_A, 0, 1) ** 3, 0.01)
     value["rc"] = np.where(loading, 2 + 30 * np.clip(np.abs(theta) - THETA_R, 0, None) / 6, 2)
     value["psi"] = -45 * np.tanh(theta / 8) + 2 * direction

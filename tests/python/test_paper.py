@@ -39,6 +39,39 @@ class StressRatioSlope(unittest.TestCase):
                                places=12)
 
 
+class WindowStressSlope(unittest.TestCase):
+    def test_fits_the_column_it_is_given(self):
+        # whole pile a = 0.8, window a = 0.6 on the same θ: each fit reads its own column
+        series = cycle_series(a=0.8)
+        series["stress_ratio_win"] = 0.6 * np.tan(np.deg2rad(series["theta"]))
+        self.assertAlmostEqual(paper.stress_ratio_slope(series, "stress_ratio_win"), 0.6,
+                               places=12)
+        self.assertAlmostEqual(paper.stress_ratio_slope(series), 0.8, places=12)
+
+    def test_empty_window_gives_nan(self):
+        # a margin too large for the pile: every window sample is NaN, so is a
+        series = cycle_series()
+        series["stress_ratio_win"] = np.full(series["theta"].size, np.nan)
+        self.assertTrue(math.isnan(paper.stress_ratio_slope(series, "stress_ratio_win")))
+
+    def test_runs_without_the_column_are_unavailable(self):
+        run = Run(dir="", series=cycle_series(), summary={}, config_text="", config={})
+        ctx = paper.Context(ensemble=_OneProtocol("tilt", [run]), curves={}, angles={})
+        with self.assertRaises(paper.Unavailable):
+            paper.stress_slope("stress_ratio_win")(ctx)
+        self.assertAlmostEqual(paper.stress_slope("stress_ratio")(ctx).value, 0.8, places=12)
+
+
+class _OneProtocol:
+    """The part of io.Ensemble that Context.runs reads."""
+
+    def __init__(self, protocol, runs):
+        self._protocol, self._runs = protocol, runs
+
+    def runs(self, protocol):
+        return self._runs if protocol == self._protocol else []
+
+
 class Residual(unittest.TestCase):
     def test_known_residual(self):
         # σ_T/σ_N = a tanθ ∓ res: the estimator gives res / max|σ_T/σ_N|. The maximum is

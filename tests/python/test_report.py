@@ -65,6 +65,10 @@ class FullReport(unittest.TestCase):
         # a: θ of pile k carries an offset of ±0.02° which biases the fit by < 0.5 %
         self.assertAlmostEqual(value("a in σ_T/σ_N ≈ a tanθ (first loading)"), synthetic.A,
                                delta=0.004)
+        # the window's row fits its own column (A_WINDOW), not the whole pile's
+        self.assertAlmostEqual(
+            value("a in σ_T/σ_N ≈ a tanθ (first loading), interior window"),
+            synthetic.A_WINDOW, delta=0.004)
         for rev, rate in synthetic.COMPACTION.items():
             label = f"compaction rate dε_V/dt, θ_rev = {rev:g}°"
             # ε_V = rate·t plus a dilation bump above θ_r (θ_rev = 18° only) that tilts the
