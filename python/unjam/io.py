@@ -213,7 +213,8 @@ class SnapshotFile:
     path: str
     attrs: dict  # root attributes: format, version, h [s], box_length [m], gravity, tilt_deg, ...
     disks: dict  # name -> float64 array: x, y, phi, vx, vy, w, r, m, inv_m, inv_i
-    contacts: dict  # name -> array: a, b, nx, ny, ra, rb, ca, cb, gap, mu, inv_w_nn, ...
+    contacts: dict  # name -> array: a, b, nx, ny, ra, rb, ca, cb, gap, mu, inv_w_nn, ..., slip,
+    #                 slip_total [m] (0 for a file written before the slips)
     forces: dict  # N, T [N/m], mobilisation
     units: dict  # "disks/x" -> "m", ... (each dataset's `unit` attribute)
     run_state: bytes = b""  # /run/state of a run's snapshot (opaque), else empty
@@ -277,5 +278,8 @@ def load_snapshot(path):
                 if "unit" in ds.attrs:
                     units[f"{g}/{name}"] = text(ds.attrs["unit"])
         run_state = bytes(np.asarray(f["run/state"][()])) if "run" in f else b""
+    # The accumulated slips [m] (docs/hdf5.md): files written before them read as 0, as in C++.
+    for name in ("slip", "slip_total"):
+        groups["contacts"].setdefault(name, np.zeros(len(groups["contacts"]["status"])))
     return SnapshotFile(str(path), attrs, groups["disks"], groups["contacts"], groups["forces"],
                         units, run_state)

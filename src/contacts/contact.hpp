@@ -41,10 +41,22 @@ struct Contact {
   double inv_w_tt = 0;        // 1/W_tt [kg/m]
   double rn = 0, rt = 0;      // impulses [N s/m] (force × h, per unit thickness)
   ContactStatus status = ContactStatus::open;
+  // Slip accumulated over the contact's life (contact_slip.hpp): Σ |u_t| h over the steps it
+  // ended critical, and over all its steps [m]. History only: no step reads them.
+  double slip = 0, slip_total = 0;
 
   double w_nn() const { return 1.0 / inv_w_nn; }
   double w_tt() const { return 1.0 / inv_w_tt; }
 };
+
+// Active: R_n > 0 (SPEC §5). Critical: active with its friction fully mobilised, |R_t| = μR_n,
+// i.e. status slide (SPEC §5.1): the contacts of ν and of the accumulated slip.
+inline bool is_active(const Contact& c) {
+  return c.rn > 0;
+}
+inline bool is_critical(const Contact& c) {
+  return is_active(c) && c.status == ContactStatus::slide;
+}
 
 // Lexicographic order on (a, b): the order contacts are detected, solved and matched in.
 inline bool pair_less(const Contact& p, const Contact& q) {

@@ -21,7 +21,7 @@ void add_disk_disk_contact(std::vector<Contact>& contacts, const Disks& d, doubl
   // Braces, not emplace_back's parenthesised aggregate init, which clang 14 (the fuzz build)
   // lacks.
   contacts.push_back(Contact{a, b, n[0], n[1], ra, rb, ca, cb, gap, mu, inv_w[0], inv_w[1], 0.0,
-                             0.0, ContactStatus::open});
+                             0.0, ContactStatus::open, 0.0, 0.0});
 }
 
 Contact disk_wall_contact(const Disks& d, Vec2 centre, const Box& box, Wall wall, std::int32_t b,

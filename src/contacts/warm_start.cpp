@@ -10,6 +10,8 @@ std::size_t warm_start(std::span<const Contact> previous, std::span<Contact> cur
       c.rn = previous[p].rn;
       c.rt = previous[p].rt;
       c.status = previous[p].status;
+      c.slip = previous[p].slip;
+      c.slip_total = previous[p].slip_total;
       ++matched;
     }
   }

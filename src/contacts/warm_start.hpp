@@ -1,5 +1,7 @@
 // Warm start: a contact that existed at the previous step (same pair of bodies) starts the solver
-// from the impulses it had then; a new contact starts from zero.
+// from the impulses it had then, and keeps its accumulated slip; a new contact starts from zero.
+// This matching is what a contact's life is: from the step its pair is first detected (gap below
+// the alert distance) to the last step it is.
 #pragma once
 
 #include <span>
@@ -9,8 +11,8 @@
 
 namespace unjam {
 
-// Copies rn, rt and status from `previous` to the contacts of `current` with the same (a, b).
-// Both lists must be sorted by pair_less. Returns the number of contacts matched.
+// Copies rn, rt, status, slip and slip_total from `previous` to the contacts of `current` with the
+// same (a, b). Both lists must be sorted by pair_less. Returns the number of contacts matched.
 std::size_t warm_start(std::span<const Contact> previous, std::span<Contact> current);
 
 }  // namespace unjam

@@ -133,7 +133,7 @@ std::optional<WorldFault> check_contacts(const World& w) {
                             " nor a wall and a disk"};
     if (k > 0 && !pair_less(cs[k - 1], c))
       return WorldFault{"contacts/a", k, "contacts not sorted by (a, b) or repeated"};
-    const std::array<std::pair<const char*, double>, 12> fields{{{"nx", c.nx},
+    const std::array<std::pair<const char*, double>, 14> fields{{{"nx", c.nx},
                                                                  {"ny", c.ny},
                                                                  {"ra", c.ra},
                                                                  {"rb", c.rb},
@@ -144,7 +144,9 @@ std::optional<WorldFault> check_contacts(const World& w) {
                                                                  {"inv_w_nn", c.inv_w_nn},
                                                                  {"inv_w_tt", c.inv_w_tt},
                                                                  {"rn", c.rn},
-                                                                 {"rt", c.rt}}};
+                                                                 {"rt", c.rt},
+                                                                 {"slip", c.slip},
+                                                                 {"slip_total", c.slip_total}}};
     for (const auto& [name, v] : fields)
       if (!std::isfinite(v))
         return WorldFault{std::string("contacts/") + name, k, number(v) + " is not finite"};
@@ -155,6 +157,8 @@ std::optional<WorldFault> check_contacts(const World& w) {
       return WorldFault{"contacts/inv_w_nn", k, "1/W is not > 0"};
     if (c.mu < 0 || c.ra < 0 || c.rb < 0 || c.ca < 0 || c.cb < 0)
       return WorldFault{"contacts/mu", k, "mu, lever arms and r/I must be >= 0"};
+    if (c.slip < 0 || c.slip_total < c.slip)
+      return WorldFault{"contacts/slip", k, "slip must be >= 0 and at most slip_total"};
   }
   return std::nullopt;
 }

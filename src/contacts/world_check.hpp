@@ -31,7 +31,7 @@ constexpr double kOverlapTolerance = 1e-2;
 // (L finite, > 2 r_max), |g| finite and >= 0, θ_g, time finite, step >= 0, every disk inside
 // the box, no overlap beyond kOverlapTolerance d̄; contacts sorted by (a, b) with valid bodies
 // (0 <= a < b < N, or a wall N..N+2 and a disk b), finite fields, unit normals, rn >= 0,
-// 1/W > 0, μ >= 0.
+// 1/W > 0, μ >= 0, 0 <= slip <= slip_total.
 std::optional<WorldFault> check_world(const World& world);
 
 }  // namespace unjam

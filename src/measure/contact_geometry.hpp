@@ -11,13 +11,7 @@
 
 namespace unjam {
 
-// Active: R_n > 0 (SPEC §5).
-inline bool is_active(const Contact& c) {
-  return c.rn > 0;
-}
-inline bool is_critical(const Contact& c) {
-  return is_active(c) && c.status == ContactStatus::slide;
-}
+// is_active and is_critical are the contact's own (contact.hpp): the engine's slip uses them too.
 
 // A wall contact has a = N + wall (contact.hpp).
 inline bool is_wall_contact(const World& w, const Contact& c) {

@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "accumulated_slip.hpp"
 #include "coordination.hpp"
 #include "correlation_length.hpp"
 #include "critical_fraction.hpp"
@@ -42,6 +43,10 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
   row.put("nu", critical_fraction(w));
   row.put("nu_wall", wall_critical_fraction(w));
   row.put("rc", correlation_length(w, surface, s));
+  const SlipObservables slip = accumulated_slip(w, h);
+  row.put("slip_mean", slip.mean);
+  row.put("slip_max", slip.max);
+  row.put("slip_step", slip.step);
   row.put("sigma_xx", all.stress.xx);
   row.put("sigma_yy", all.stress.yy);
   row.put("sigma_xy", all.stress.xy);

@@ -10,7 +10,7 @@ constexpr ColumnKind I = ColumnKind::index;
 constexpr ColumnKind O = ColumnKind::observable;
 constexpr ColumnKind S = ColumnKind::solver;
 
-constexpr std::array<SeriesColumn, 50> kColumns{{
+constexpr std::array<SeriesColumn, 53> kColumns{{
     {"step", "-", I},
     {"time", "s", I},
     {"theta_g", "deg", I},
@@ -22,6 +22,9 @@ constexpr std::array<SeriesColumn, 50> kColumns{{
     {"nu", "-", O},
     {"nu_wall", "-", O},
     {"rc", "d", O},
+    {"slip_mean", "d", O},  // accumulated slip of the active grain–grain contacts
+    {"slip_max", "d", O},
+    {"slip_step", "d", O},  // Σ|u_t|h over the critical contacts in the last step
     {"sigma_xx", "Pa", O},
     {"sigma_yy", "Pa", O},
     {"sigma_xy", "Pa", O},

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "checkpoint.hpp"
+#include "contact_slip.hpp"
 #include "interrupt.hpp"
 #include "pile_start.hpp"
 #include "progress.hpp"
@@ -114,7 +115,9 @@ void RunLoop::resume_from_checkpoint() {
              world_.tilt_deg, ck.generation);
 }
 
-// V0 of ε_V and the window of C are taken when the protocol proper begins, after any settling.
+// V0 of ε_V and the window of C are taken when the protocol proper begins, after any settling;
+// the contacts' accumulated slips count from there too (the deposition's sliding is not the
+// protocol's).
 void RunLoop::take_reference_if_due() {
   const auto& segments = protocol_.segments();
   const int seg = protocol_.state().segment;
@@ -123,6 +126,7 @@ void RunLoop::take_reference_if_due() {
     return;
   state_.reference = sample_reference(world_, config_.measure);
   state_.reference_taken = true;
+  reset_slip(world_);
 }
 
 bool RunLoop::leaves_out_row() const {

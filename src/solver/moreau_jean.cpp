@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "contact_slip.hpp"
 #include "rng.hpp"
 #include "warm_start.hpp"
 
@@ -92,6 +93,7 @@ StepStats MoreauJean::step(World& w, const StepSettings& s) {
   lap(Stage::solve);
   integrate(w, s);
   w.contacts.swap(problem_.contacts);
+  accumulate_slip(w, s.h);
   stats.max_overlap = max_overlap(w);
   lap(Stage::integrate);
   return stats;

@@ -4,7 +4,8 @@
 //   2. detect_contacts  contacts with gap g_m < alert + 2h v_max at q_m, frames, W blocks
 //   3. warm_start       impulses of the same pairs at the previous step
 //   4. solve_contacts   NLGS for the impulses R
-//   5. integrate        v_{i+1} = v_free + M⁻¹ H R;  q_{i+1} = q_m + θ h v_{i+1}
+//   5. integrate        v_{i+1} = v_free + M⁻¹ H R;  q_{i+1} = q_m + θ h v_{i+1};
+//                       each contact's accumulated slip += |u_t| h (contact_slip.hpp)
 #pragma once
 
 #include <array>

@@ -31,7 +31,7 @@ class Columns(unittest.TestCase):
         self.assertEqual(columns.CYCLE_PROTOCOLS, {"cycle10": 10.0, "cycle18": 18.0})
         self.assertEqual(sorted(columns.RELAX_PROTOCOLS.values()), [3.0, 11.0, 16.0, 18.0, 20.0])
         table = json.loads(unjam("columns", "--json").stdout)
-        self.assertEqual(len(table["columns"]), 6 + 38 + 6)
+        self.assertEqual(len(table["columns"]), 6 + 41 + 6)  # 41 observables with the 3 slips
 
 
 if __name__ == "__main__":

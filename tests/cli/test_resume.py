@@ -13,6 +13,8 @@ import unittest
 
 from unjam_cli import UNJAM, output_files, tiny_pile, unjam, write_config
 
+from unjam.io import load_snapshot
+
 RESUMABLE = 75
 
 
@@ -71,6 +73,10 @@ class Resume(unittest.TestCase):
         self.assertEqual(proc.wait(), 0)
         self.assertGreater(kills, 0, "the run ended before any kill: make it longer")
         self.assert_same_as_reference(run)
+        # The snapshots compared bit for bit hold the contacts' accumulated slips: the last one
+        # has slid contacts (a tilted pile), so the restored slips are not trivially zero.
+        last = sorted((run / "snapshots").glob("*.h5"))[-1]
+        self.assertGreater(load_snapshot(last).contacts["slip"].sum(), 0.0, last.name)
 
     def terminate_mid_run(self, name):
         """Starts the run `name` and stops it with SIGTERM after its second checkpoint."""

@@ -96,6 +96,8 @@ def check_contacts(path, snap, turn, walls, centres):
     rn, rt = c["rn"][()][mine] / h, c["rt"][()][mine] / h
     assert np.array_equal(cd("N"), rn) and np.array_equal(cd("T"), rt)
     assert np.array_equal(cd("status"), c["status"][()][mine])
+    for name in ("slip", "slip_total"):  # the snapshot's accumulated slips, bit for bit
+        assert np.array_equal(cd(name), c[name][()][mine])
     nx, ny = c["nx"][()][mine], c["ny"][()][mine]
     rx, ry = rotate(nx, ny, turn)
     assert np.allclose(cd("normal")[:, :2], np.column_stack([rx, ry]), rtol=1e-12, atol=1e-15)

@@ -139,12 +139,37 @@ TEST(Checkpoint, ResumedDynamicsEqualUninterruptedAfterEveryStep) {
   save_checkpoint(dir.path(), world, {});
   World resumed = load_checkpoint(dir.path()).world;
   ASSERT_GT(resumed.contacts.size(), 20u);
+  // The disks fall onto each other with random velocities: contacts have slid, so the
+  // comparison below (hash_world covers slip and slip_total) checks restored, nonzero slips.
+  double slip = 0;
+  for (const Contact& c : resumed.contacts) slip += c.slip;
+  ASSERT_GT(slip, 0.0);
   MoreauJean fresh_engine;
   for (int k = 0; k < 40; ++k) {
     engine.step(world, settings);
     fresh_engine.step(resumed, settings);
     ASSERT_EQ(test::hash_world(resumed), test::hash_world(world)) << "step " << world.step;
   }
+}
+
+// A checkpoint of format version 1 (written before the contacts held their slips: a copy of the
+// fuzz corpus's three_disks.0) still loads, every slip 0; saved again (version 2) and loaded, it
+// is the same state.
+TEST(Checkpoint, VersionOneLoadsWithZeroSlips) {
+  const test::ScratchDir dir("ckpt_v1");
+  fs::copy_file(fs::path(UNJAM_IO_TEST_DIR) / "data" / "checkpoint_v1_three_disks",
+                checkpoint_path(dir.path(), 0));
+  const LoadedCheckpoint v1 = load_checkpoint(dir.path());
+  ASSERT_FALSE(v1.world.contacts.empty());
+  for (const Contact& c : v1.world.contacts) {
+    EXPECT_EQ(c.slip, 0.0);
+    EXPECT_EQ(c.slip_total, 0.0);
+  }
+  const test::ScratchDir again("ckpt_v1_again");
+  save_checkpoint(again.path(), v1.world, v1.run_state);
+  const LoadedCheckpoint v2 = load_checkpoint(again.path());
+  EXPECT_EQ(test::hash_world(v2.world), test::hash_world(v1.world));
+  EXPECT_EQ(v2.run_state, v1.run_state);
 }
 
 }  // namespace

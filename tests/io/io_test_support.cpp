@@ -39,6 +39,10 @@ Contact random_contact(Rng& rng, std::int32_t n_disks, int k) {
   c.rt = c.status == ContactStatus::slide ? -c.mu * c.rn : rng.uniform(-0.4, 0.4) * c.rn;
   if (k == 1) c.rt = -0.0;
   if (k == 2) c.gap = std::numeric_limits<double>::denorm_min();
+  // Slips from k, not the generator (the other fields stay those of the seed): 0.1 is not
+  // exactly representable, a subnormal at k = 3.
+  c.slip = k == 3 ? std::numeric_limits<double>::denorm_min() : 0.1 * k * 1e-6;
+  c.slip_total = c.slip + 0.1 * 1e-6;
   return c;
 }
 
@@ -101,8 +105,8 @@ std::uint64_t hash_world(const World& w) {
   for (const Contact& c : w.contacts) {
     const std::int32_t ab[2] = {c.a, c.b};
     h.add(std::span<const std::int32_t>(ab));
-    const double v[12] = {c.nx,  c.ny, c.ra,       c.rb,       c.ca, c.cb,
-                          c.gap, c.mu, c.inv_w_nn, c.inv_w_tt, c.rn, c.rt};
+    const double v[14] = {c.nx, c.ny,       c.ra,       c.rb, c.ca, c.cb,   c.gap,
+                          c.mu, c.inv_w_nn, c.inv_w_tt, c.rn, c.rt, c.slip, c.slip_total};
     h.add(std::span<const double>(v));
     const std::uint8_t s = static_cast<std::uint8_t>(c.status);
     h.add(std::span<const std::uint8_t>(&s, 1));

@@ -1,5 +1,5 @@
 unjam_add_test(solver_tests
-  SOURCES accelerated_test.cpp local_law_test.cpp single_disk_test.cpp column_test.cpp pile_test.cpp determinism_test.cpp nlgs_test.cpp sweep_test.cpp moreau_jean_test.cpp
+  SOURCES accelerated_test.cpp local_law_test.cpp single_disk_test.cpp slip_test.cpp column_test.cpp pile_test.cpp determinism_test.cpp nlgs_test.cpp sweep_test.cpp moreau_jean_test.cpp
   LIBS unjam_solver LABELS solver)
 
 # The golden hash at -O0 too (STYLE.md: the bits must not depend on the optimisation level):

@@ -24,6 +24,11 @@ constexpr std::array<std::pair<const char*, double Contact::*>, 12> kDoubleColum
     {"rn", &Contact::rn},
     {"rt", &Contact::rt},
 }};
+// History, not state (contact_slip.hpp): files written before it lack these, read as 0.
+constexpr std::array<std::pair<const char*, double Contact::*>, 2> kSlipColumns{{
+    {"slip", &Contact::slip},
+    {"slip_total", &Contact::slip_total},
+}};
 constexpr std::array<std::pair<const char*, std::int32_t Contact::*>, 2> kBodyColumns{{
     {"a", &Contact::a},
     {"b", &Contact::b},
@@ -42,12 +47,21 @@ void check_length(const Hdf5Location& group, const char* name, std::size_t n, st
     throw IoError(fmt::format("hdf5 {}/{}: {} rows, expected {}", group.where(), name, n, want));
 }
 
+void read_column(const Hdf5Location& group, const char* name, double Contact::*field,
+                 std::vector<Contact>& contacts) {
+  const std::vector<double> v = group.read_doubles(name);
+  check_length(group, name, v.size(), contacts.size());
+  for (std::size_t k = 0; k < v.size(); ++k) contacts[k].*field = v[k];
+}
+
 }  // namespace
 
 void write_contact_table(const Hdf5Location& group, std::span<const Contact> contacts) {
   for (const auto& [name, field] : kBodyColumns)
     group.write(name, std::span<const std::int32_t>(column<std::int32_t>(contacts, field)));
   for (const auto& [name, field] : kDoubleColumns)
+    group.write(name, std::span<const double>(column<double>(contacts, field)));
+  for (const auto& [name, field] : kSlipColumns)
     group.write(name, std::span<const double>(column<double>(contacts, field)));
   const std::vector<std::uint8_t> status = column<std::uint8_t>(contacts, &Contact::status);
   group.write("status", std::span<const std::uint8_t>(status));
@@ -66,11 +80,9 @@ std::vector<Contact> read_contact_table(const Hdf5Location& group) {
     check_length(group, name, v.size(), contacts.size());
     for (std::size_t k = 0; k < v.size(); ++k) contacts[k].*field = v[k];
   }
-  for (const auto& [name, field] : kDoubleColumns) {
-    const std::vector<double> v = group.read_doubles(name);
-    check_length(group, name, v.size(), contacts.size());
-    for (std::size_t k = 0; k < v.size(); ++k) contacts[k].*field = v[k];
-  }
+  for (const auto& [name, field] : kDoubleColumns) read_column(group, name, field, contacts);
+  for (const auto& [name, field] : kSlipColumns)
+    if (H5Lexists(group.id(), name, H5P_DEFAULT) > 0) read_column(group, name, field, contacts);
   return contacts;
 }
 

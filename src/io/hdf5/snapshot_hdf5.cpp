@@ -43,6 +43,8 @@ constexpr std::pair<const char*, const char*> kUnits[] = {{"disks/x", "m"},
                                                           {"contacts/rn", "N s/m"},
                                                           {"contacts/rt", "N s/m"},
                                                           {"contacts/status", "1"},
+                                                          {"contacts/slip", "m"},
+                                                          {"contacts/slip_total", "m"},
                                                           {"forces/N", "N/m"},
                                                           {"forces/T", "N/m"},
                                                           {"forces/mobilisation", "1"}};

@@ -142,7 +142,7 @@ std::string contacts_file(const World& world, double h, const Frame& frame, bool
   const Disks& d = world.disks;
   const auto n = static_cast<std::int32_t>(d.size());
   const ForceColumns forces = force_columns(world.contacts, h);
-  std::vector<double> xyz, normal, force, N, T, mobilisation;
+  std::vector<double> xyz, normal, force, N, T, mobilisation, slip, slip_total;
   std::vector<std::int32_t> id, a, b, wall, status;
   std::vector<std::int64_t> lines;
   if (!walls)
@@ -167,6 +167,8 @@ std::string contacts_file(const World& world, double h, const Frame& frame, bool
     N.push_back(forces.normal[k]);
     T.push_back(forces.tangential[k]);
     mobilisation.push_back(forces.mobilisation[k]);
+    slip.push_back(c.slip);
+    slip_total.push_back(c.slip_total);
     frame.put(normal, c.nx, c.ny);
     // t = (−n_y, n_x): the force on b is N n + T t.
     frame.put(force, N.back() * c.nx - T.back() * c.ny, N.back() * c.ny + T.back() * c.nx);
@@ -184,6 +186,8 @@ std::string contacts_file(const World& world, double h, const Frame& frame, bool
   f.array<double>("Float64", "T", 1, T);
   f.array<double>("Float64", "mobilisation", 1, mobilisation);
   f.array<std::int32_t>("Int32", "status", 1, status);
+  f.array<double>("Float64", "slip", 1, slip);
+  f.array<double>("Float64", "slip_total", 1, slip_total);
   f.array<double>("Float64", "normal", 3, normal);
   f.array<double>("Float64", "force", 3, force);
   f.text("      </CellData>\n      <Points>\n");

@@ -11,8 +11,9 @@
 //
 // Contact cell data: id (index in the world's contact list), a, b (bodies: disks 0..N−1, wall w
 // is N + w), wall (−1, or 0 bottom, 1 left, 2 right), N = rn/h and T = rt/h [N/m], mobilisation
-// |T|/(μN) [-], status (0 open, 1 stick, 2 slide), normal n (from a to b) [-] and force
-// N n + T t [N/m] as 3-vectors. Field data of every block: TimeValue [s], theta_g [°], step.
+// |T|/(μN) [-], status (0 open, 1 stick, 2 slide), the accumulated slips slip and slip_total
+// [m] (contact_slip.hpp), normal n (from a to b) [-] and force N n + T t [N/m] as 3-vectors.
+// Field data of every block: TimeValue [s], theta_g [°], step.
 //
 // Frames: "box" (default) draws the box upright with gravity tilted by θ_g, as the simulation
 // computes it; "lab" rotates positions and vectors by −θ_g about the box's bottom-left corner,

@@ -18,7 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::array<std::uint8_t, 8> kMagic = {'U', 'N', 'J', 'A', 'M', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+// 2: each contact also holds its accumulated slips; version 1 files are still read (slips 0).
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersionWithoutSlip = 1;
 constexpr std::size_t kHashedHeaderBytes = 32;  // magic .. payload length
 constexpr std::size_t kHeaderBytes = 40;        // plus the checksum
 
@@ -35,18 +37,22 @@ struct Checked {
   fs::path path;
   bool exists = false;
   std::optional<std::uint64_t> sequence;  // set when the file is usable
+  std::uint32_t version = 0;              // its format version, once the header is read
   std::vector<std::uint8_t> bytes;
   std::string problem;
 };
 
-std::string header_problem(std::span<const std::uint8_t> bytes, std::uint64_t& sequence) {
+std::string header_problem(std::span<const std::uint8_t> bytes, std::uint64_t& sequence,
+                           std::uint32_t& version) {
   if (bytes.size() < kHeaderBytes)
     return fmt::format("truncated: {} bytes, shorter than the header", bytes.size());
   ByteReader in(bytes);
   const std::span<const std::uint8_t> magic = in.get_raw(kMagic.size());
   if (!std::equal(magic.begin(), magic.end(), kMagic.begin())) return "not a checkpoint file";
-  const auto version = in.get<std::uint32_t>();
-  if (version != kVersion) return fmt::format("format version {}, expected {}", version, kVersion);
+  version = in.get<std::uint32_t>();
+  if (version != kVersion && version != kVersionWithoutSlip)
+    return fmt::format("format version {}, expected {} or {}", version, kVersionWithoutSlip,
+                       kVersion);
   in.get<std::uint32_t>();
   sequence = in.get<std::uint64_t>();
   const auto length = in.get<std::uint64_t>();
@@ -71,7 +77,7 @@ Checked check_generation(const fs::path& dir, int generation) {
     return c;
   }
   std::uint64_t sequence = 0;
-  c.problem = header_problem(c.bytes, sequence);
+  c.problem = header_problem(c.bytes, sequence, c.version);
   if (c.problem.empty()) c.sequence = sequence;
   return c;
 }
@@ -96,7 +102,8 @@ std::vector<std::uint8_t> encode(const World& world, const std::vector<std::uint
 std::string decode(const Checked& c, LoadedCheckpoint& out) {
   try {
     ByteReader in(std::span<const std::uint8_t>(c.bytes).subspan(kHeaderBytes));
-    out.world = get_world(in);
+    out.world = get_world(in, c.version == kVersionWithoutSlip ? WorldBytesFormat::without_slip
+                                                               : WorldBytesFormat::with_slip);
     out.run_state = in.get_vector<std::uint8_t>();
     if (!in.at_end()) return fmt::format("{} bytes after the payload", in.remaining());
     if (const auto fault = check_world(out.world))

@@ -5,7 +5,8 @@
 //
 // File layout (little-endian):
 //   bytes  0..7   magic "UNJAMCKP"
-//          8..11  format version (uint32), 12..15 zero
+//          8..11  format version (uint32: 2; 1, without the contacts' slips, is still read),
+//                 12..15 zero
 //         16..23  sequence number (uint64): 1 for the first save in a directory, then +1
 //         24..31  payload length in bytes (uint64)
 //         32..39  FNV-1a 64 (StateHash) of bytes 0..31 followed by the payload

@@ -14,9 +14,11 @@ void put_contact(ByteWriter& out, const Contact& c) {
        {c.nx, c.ny, c.ra, c.rb, c.ca, c.cb, c.gap, c.mu, c.inv_w_nn, c.inv_w_tt, c.rn, c.rt})
     out.put(v);
   out.put(c.status);
+  out.put(c.slip);
+  out.put(c.slip_total);
 }
 
-Contact get_contact(ByteReader& in) {
+Contact get_contact(ByteReader& in, WorldBytesFormat format) {
   Contact c;
   c.a = in.get<std::int32_t>();
   c.b = in.get<std::int32_t>();
@@ -27,11 +29,17 @@ Contact get_contact(ByteReader& in) {
   if (c.status > ContactStatus::slide)
     throw ByteStreamError(
         fmt::format("world bytes: unknown contact status {}", static_cast<int>(c.status)));
+  if (format == WorldBytesFormat::with_slip) {
+    c.slip = in.get<double>();
+    c.slip_total = in.get<double>();
+  }
   return c;
 }
 
-// One contact's bytes: two int32, twelve doubles, one status byte.
-constexpr std::size_t kContactBytes = 2 * 4 + 12 * 8 + 1;
+// One contact's bytes: two int32, twelve doubles, one status byte, the two slips.
+constexpr std::size_t contact_bytes(WorldBytesFormat format) {
+  return 2 * 4 + 12 * 8 + 1 + (format == WorldBytesFormat::with_slip ? 2 * 8 : 0);
+}
 
 }  // namespace
 
@@ -46,7 +54,7 @@ void put_world(ByteWriter& out, const World& w) {
   for (const Contact& c : w.contacts) put_contact(out, c);
 }
 
-World get_world(ByteReader& in) {
+World get_world(ByteReader& in, WorldBytesFormat format) {
   World w;
   w.box.length = in.get<double>();
   w.gravity = in.get<double>();
@@ -60,11 +68,11 @@ World get_world(ByteReader& in) {
                                         (w.disks.*array).size(), name, w.disks.x.size()));
   }
   const std::uint64_t n = in.get<std::uint64_t>();
-  if (n > in.remaining() / kContactBytes)
+  if (n > in.remaining() / contact_bytes(format))
     throw ByteStreamError(
         fmt::format("world bytes: {} contacts do not fit the {} bytes left", n, in.remaining()));
   w.contacts.reserve(n);
-  for (std::uint64_t k = 0; k < n; ++k) w.contacts.push_back(get_contact(in));
+  for (std::uint64_t k = 0; k < n; ++k) w.contacts.push_back(get_contact(in, format));
   return w;
 }
 
