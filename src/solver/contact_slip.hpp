@@ -5,8 +5,9 @@
 // detected to the last), in two sums [m]:
 //   slip        Σ |u_t| h over the steps the contact ended critical (is_critical: active and
 //               sliding, the contacts of ν) — the slip the paper's plastic variable stands for;
-//   slip_total  Σ |u_t| h over all its steps, critical or not (a sticking contact adds only
-//               the solver's residual velocity, of the order of its tolerance).
+//   slip_total  Σ |u_t| h over all its steps, critical or not: a sticking contact adds only
+//               the solver's residual velocity, of the order of its tolerance, but an open one
+//               (R_n = 0, a pair detected within the alert distance) adds its free sliding.
 // The sums are history, never read by a step: they leave the dynamics and the state hash as
 // they were.
 #pragma once
