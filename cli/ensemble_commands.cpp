@@ -130,7 +130,7 @@ void add_ensemble_commands(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "reproduce", "the paper's numerical experiment: piles, all protocols, Figs. 2-15, report");
     cmd->add_option("--preset", a->preset, "quick | paper (or any run preset)");
-    cmd->add_option("--piles", a->piles, "number of piles (default: quick 6, paper 50)")
+    cmd->add_option("--piles", a->piles, "number of piles (default: quick 8, paper 50)")
         ->check(CLI::Range(1, kMaxPiles));
     cmd->add_option("-j,--jobs", a->jobs, "runs at once on this machine")
         ->check(CLI::Range(1, kMaxJobs));
@@ -140,7 +140,7 @@ void add_ensemble_commands(CLI::App& app) {
     cmd->callback([a] {
       EnsembleSpec spec;
       spec.base = a->preset;
-      spec.piles = a->piles > 0 ? a->piles : (a->preset == "paper" ? 50 : 6);
+      spec.piles = a->piles > 0 ? a->piles : (a->preset == "paper" ? 50 : 8);
       spec.protocols = standard_protocol_names();
       ensemble_base_config(spec);
       const std::string dir = a->out.empty() ? "reproduce-" + a->preset : a->out;
