@@ -9,6 +9,7 @@
 #include <string>
 
 #include "atomic_file.hpp"
+#include "contact_table_hdf5.hpp"
 #include "disk_arrays.hpp"
 #include "hdf5_header.hpp"
 #include "hdf5_script.hpp"
@@ -30,21 +31,11 @@ std::vector<T> column(const std::vector<unjam::Contact>& contacts, F field) {
 
 void contact_table(ScriptWriter& s, const std::vector<unjam::Contact>& c) {
   using unjam::Contact;
-  s.dataset("contacts/a", column<std::int32_t>(c, &Contact::a));
-  s.dataset("contacts/b", column<std::int32_t>(c, &Contact::b));
-  const std::pair<const char*, double Contact::*> doubles[] = {{"nx", &Contact::nx},
-                                                               {"ny", &Contact::ny},
-                                                               {"ra", &Contact::ra},
-                                                               {"rb", &Contact::rb},
-                                                               {"ca", &Contact::ca},
-                                                               {"cb", &Contact::cb},
-                                                               {"gap", &Contact::gap},
-                                                               {"mu", &Contact::mu},
-                                                               {"inv_w_nn", &Contact::inv_w_nn},
-                                                               {"inv_w_tt", &Contact::inv_w_tt},
-                                                               {"rn", &Contact::rn},
-                                                               {"rt", &Contact::rt}};
-  for (const auto& [name, field] : doubles)
+  for (const auto& [name, field] : unjam::kBodyColumns)
+    s.dataset(std::string("contacts/") + name, column<std::int32_t>(c, field));
+  for (const auto& [name, field] : unjam::kDoubleColumns)
+    s.dataset(std::string("contacts/") + name, column<double>(c, field));
+  for (const auto& [name, field] : unjam::kSlipColumns)
     s.dataset(std::string("contacts/") + name, column<double>(c, field));
   s.dataset("contacts/status", column<std::uint8_t>(c, &Contact::status));
 }

@@ -34,6 +34,16 @@ bool is_within(const fs::path& inner, const fs::path& outer) {
   return true;
 }
 
+// Nothing in `dir` but write_file_atomically's temporaries (none of them a directory): what a
+// directory unjam was creating holds when the process was killed before its marker was renamed
+// into place.
+bool holds_only_temporaries(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (!entry.is_regular_file() || !is_temporary_name(entry.path().filename().string()))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 std::uint64_t text_hash(const std::string& text) {
@@ -70,7 +80,7 @@ void check_replaceable(const fs::path& path) {
     throw IoError("--force refuses " + p + ": not a directory (unjam replaces only its own)");
   if (is_within(fs::current_path(), path))
     throw IoError("--force refuses " + p + ": it is the current directory or contains it");
-  if (has_directory_marker(path) || fs::is_empty(path, ec)) return;
+  if (has_directory_marker(path) || holds_only_temporaries(path)) return;
   throw IoError("--force refuses " + p + ": not a directory unjam created (no " + kMarkerFileName +
                 " in it); remove it yourself or choose another directory");
 }

@@ -34,7 +34,14 @@ TEST_F(RunDirectory, ForceReplacesOnlyMarkedOrEmptyDirectories) {
   EXPECT_EQ(marker_config_hash(mine), 0x1234u);
   fs::create_directories(users);
   EXPECT_NO_THROW(check_replaceable(users));  // empty: nothing to lose
+  // A directory unjam was creating, killed before the marker's temporary was renamed (the
+  // ensemble's run directories under kill -9): only temporaries, nothing of the user's.
+  std::ofstream(users / ".unjam-dir.tmp.4242.0") << "unjam = run\n";
+  EXPECT_NO_THROW(check_replaceable(users));
   std::ofstream(users / "thesis.tex") << "work\n";
+  EXPECT_THROW(check_replaceable(users), IoError);
+  fs::remove(users / "thesis.tex");
+  fs::create_directory(users / ".data.tmp.1.2");  // a directory, not a temporary file
   EXPECT_THROW(check_replaceable(users), IoError);
   std::ofstream(file) << "work\n";
   EXPECT_THROW(check_replaceable(file), IoError);

@@ -134,11 +134,15 @@ std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
   return out;
 }
 
-std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+bool is_temporary_name(const std::string& filename) {
   static const std::regex temporary(R"(^\..+\.tmp\.[0-9]+\.[0-9]+$)");
+  return std::regex_match(filename, temporary);
+}
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> stale;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
-    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), temporary))
+    if (entry.is_regular_file() && is_temporary_name(entry.path().filename().string()))
       stale.push_back(entry.path());
   for (const auto& p : stale) std::filesystem::remove(p);
   return stale.size();

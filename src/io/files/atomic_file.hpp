@@ -35,6 +35,8 @@ void write_file_atomically_with(
 // Removes the temporaries ".<name>.tmp.<pid>.<k>" that writers killed mid-write (kill -9) left
 // under `dir`, recursively. Returns how many were removed. Call it before resuming work there.
 std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+// Whether `filename` has the form of write_file_atomically's temporaries (".<name>.tmp.<pid>.<k>").
+bool is_temporary_name(const std::string& filename);
 
 // Throws IoError unless `path` is a regular file (after symbolic links): called before opening
 // any input, since opening a FIFO blocks until a writer comes and a device never ends.

@@ -2,37 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <utility>
 
 #include "atomic_file.hpp"
 
 namespace unjam {
 namespace {
-
-constexpr std::array<std::pair<const char*, double Contact::*>, 12> kDoubleColumns{{
-    {"nx", &Contact::nx},
-    {"ny", &Contact::ny},
-    {"ra", &Contact::ra},
-    {"rb", &Contact::rb},
-    {"ca", &Contact::ca},
-    {"cb", &Contact::cb},
-    {"gap", &Contact::gap},
-    {"mu", &Contact::mu},
-    {"inv_w_nn", &Contact::inv_w_nn},
-    {"inv_w_tt", &Contact::inv_w_tt},
-    {"rn", &Contact::rn},
-    {"rt", &Contact::rt},
-}};
-// History, not state (contact_slip.hpp): files written before it lack these, read as 0.
-constexpr std::array<std::pair<const char*, double Contact::*>, 2> kSlipColumns{{
-    {"slip", &Contact::slip},
-    {"slip_total", &Contact::slip_total},
-}};
-constexpr std::array<std::pair<const char*, std::int32_t Contact::*>, 2> kBodyColumns{{
-    {"a", &Contact::a},
-    {"b", &Contact::b},
-}};
 
 template <typename T, typename F>
 std::vector<T> column(std::span<const Contact> contacts, F field) {
