@@ -155,7 +155,7 @@ std::vector<Method> methods() {
   SolverSettings accelerated_adaptive = adaptive;
   accelerated_adaptive.method = SolverMethod::accelerated;
   m.push_back({"accelerated10_adaptive", accelerated_adaptive});
-  m.push_back({"defaults", SolverSettings{}});  // the engine's: accelerated, adaptive, backward
+  m.push_back({"defaults", SolverSettings{}});  // the engine's: accelerated, fixed, backward
   // The fallback's sweeps alone, from the warm start: backward, under-relaxed, a check every 10.
   SolverSettings damped = reference_nlgs();
   damped.order = SweepOrder::backward;
