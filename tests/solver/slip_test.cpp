@@ -70,10 +70,7 @@ INSTANTIATE_TEST_SUITE_P(DiskAndBlock, SlidingDisk,
 // rest on a flat floor (slip_total also 0 exactly: u_t = 0, nothing drives it), a block at rest
 // on an incline with tan α < μ, and a disk rolling without slipping (tan α ≤ 3μ), whose
 // slip_total is the solver's residual |u_t| only: below 1e-12 of the distance rolled.
-struct StickCase {
-  double mu, tan_alpha;
-  bool rotates;
-};
+using StickCase = SlideCase;  // the same parameters: μ, tan α, free to turn or not
 
 class StickingDisk : public testing::TestWithParam<StickCase> {};
 
