@@ -3,10 +3,12 @@
     python3 -m unjam.study memory DIR [-o OUT]   # memory curve: cycles at θ_rev, reloading
     python3 -m unjam.study piles DIR... [-o OUT] # reversal signatures pile by pile
     python3 -m unjam.study long DIR [-o OUT]     # long cycling: compaction against cycles
+    python3 -m unjam.study rates DIR... [-o OUT] # rate, time step, tolerance (issue 9)
 
 DIR is an ensemble directory (presets/studies/*.toml run with `unjam ensemble`); OUT (default
 DIR/study-<name>) receives the study's CSV files and PNG figures. The analyses are in
-memory_curve.py, single_piles.py and long_cycling.py; this module holds what they share.
+memory_curve.py, single_piles.py, long_cycling.py and rate_study.py; this module holds what
+they share.
 """
 
 import argparse
@@ -87,20 +89,21 @@ def output_dir(args, name):
 
 
 def main(argv=None):
-    from . import long_cycling, memory_curve, single_piles
+    from . import long_cycling, memory_curve, rate_study, single_piles
 
     studies = {"memory": memory_curve.run_study, "piles": single_piles.run_study,
-               "long": long_cycling.run_study}
+               "long": long_cycling.run_study, "rates": rate_study.run_study}
     parser = argparse.ArgumentParser(prog="python3 -m unjam.study", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("study", choices=sorted(studies))
-    parser.add_argument("dirs", nargs="+", help="ensemble directories (piles: one or more)")
+    parser.add_argument("dirs", nargs="+",
+                        help="ensemble directories (piles, rates: one or more)")
     parser.add_argument("-o", "--output", help="output directory (default DIR/study-NAME)")
     args = parser.parse_args(argv)
     for d in args.dirs:
         if not os.path.isdir(d):
             parser.error(f"{d} is not a directory")
-    if args.study != "piles" and len(args.dirs) != 1:
+    if args.study not in ("piles", "rates") and len(args.dirs) != 1:
         parser.error(f"{args.study} takes one ensemble directory")
     ensembles = [io.load_ensemble(d) for d in args.dirs]
     out = output_dir(args, args.study)

@@ -281,3 +281,41 @@ class StudyFiles(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class RateStudy(unittest.TestCase):
+    """rate_study's comparisons, on numbers whose answers are worked out by hand."""
+
+    def test_paired_difference(self):
+        from unjam import rate_study
+        reference = {0: {"theta_a": 20.0}, 1: {"theta_a": 24.0}, 2: {"theta_a": 22.0}}
+        # every pile 1° higher except pile 2 (3° higher); pile 3 has no reference and is left out
+        tilts = {0: {"theta_a": 21.0}, 1: {"theta_a": 25.0}, 2: {"theta_a": 25.0},
+                 3: {"theta_a": 30.0}}
+        mean, se, n = rate_study.paired_difference(tilts, reference, "theta_a")
+        # differences 1, 1, 3: mean 5/3, sample std √(4/3), standard error √(4/3)/√3 = 2/3
+        self.assertEqual(n, 3)
+        self.assertAlmostEqual(mean, 5.0 / 3.0, places=12)
+        self.assertAlmostEqual(se, 2.0 / 3.0, places=12)
+
+    def test_compare_uses_both_spreads(self):
+        from unjam import paper, rate_study
+        q = paper.Quantity("x", "", None, "", scale=100.0, unit="%")
+        row = paper.Row(q, paper.Measurement(0.10, 0.03, 9, ""))
+        reference = paper.Row(q, paper.Measurement(0.08, 0.04, 4, ""))
+        diff, se = rate_study.compare(row, reference)
+        # (0.10 − 0.08) × 100 and √(0.03²/9 + 0.04²/4) × 100 = √(1e-4 + 4e-4) × 100
+        self.assertAlmostEqual(diff, 2.0, places=12)
+        self.assertAlmostEqual(se, math.sqrt(5e-4) * 100.0, places=12)
+
+    def test_setting_names(self):
+        from unjam import conditions, rate_study
+        ref = conditions.Conditions(directory="r", rate=0.001, h=2e-4, tol=1.666e-4)
+        half = conditions.Conditions(directory="h", rate=0.0005, h=1e-4, tol=1.666e-4)
+        tenth = conditions.Conditions(directory="t", rate=0.001, h=2e-4, tol=1.666e-5)
+        slow = conditions.Conditions(directory="s", rate=0.0003, h=2e-4, tol=1.666e-4)
+        self.assertEqual(rate_study.setting_name(ref, ref), "0.001 °/step")
+        # h/2 at the same angular speed: named by the time step alone
+        self.assertEqual(rate_study.setting_name(half, ref), "h × 0.5")
+        self.assertEqual(rate_study.setting_name(tenth, ref), "tol × 0.1")
+        self.assertEqual(rate_study.setting_name(slow, ref), "0.0003 °/step")
