@@ -133,7 +133,7 @@ def _figure(path, rows):
             marker = "s" if "h ×" in variant else "^" if "tol ×" in variant else "o"
             value = abs(row["value"]) if "compaction" in label else row["value"]
             ax.errorbar([rate], [value], yerr=[row["spread"]], fmt=marker, capsize=3,
-                        label=variant)
+                        label=f"{row['ensemble']}: {variant}")
         ax.set_xscale("log")
         if "inertial" in label or "compaction" in label:
             ax.set_yscale("log")
