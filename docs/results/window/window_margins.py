@@ -35,6 +35,7 @@ WALL_ANGLES = (5.0, 10.0, 15.0, 20.0)  # θ_g [°] where the wall loads are tabu
 
 
 def config_for(margin):
+    # Only the [measure] keys matter to unjam.measure; the pile's size comes from the snapshot.
     return unjam.Config.parse(f'preset = "quick"\n[measure]\nwindow_margin = {margin}\n')
 
 
@@ -149,13 +150,14 @@ def main(argv):
             for row in walls:
                 writer.writerow({k: (f"{v:.5g}" if isinstance(v, float) else v)
                                  for k, v in row.items()})
-    draw(rows, s, os.path.join(out_dir, "a_vs_margin.png"))
+    disks = runs[0].config.get("pile", {}).get("disks", "?")
+    draw(rows, s, os.path.join(out_dir, "a_vs_margin.png"), f"{disks} disks")
     for row in rows:
         print(row)
     print("series: whole", s, "window", sw)
 
 
-def draw(rows, series_whole, path):
+def draw(rows, series_whole, path, piles):
     fig, ax = plt.subplots(figsize=(6, 4))
     m = np.array([r["margin_d"] for r in rows])
     a = np.array([r["a_window"] for r in rows])
@@ -171,7 +173,7 @@ def draw(rows, series_whole, path):
                     textcoords="offset points", xytext=(4, -12), fontsize=7)
     ax.set_xlabel("window margin from walls, floor and surface [d̄]")
     ax.set_ylabel("a in σ_T/σ_N ≈ a tan θ (first loading)")
-    ax.set_title("tilt, quick preset: % = window area / pile area", fontsize=9)
+    ax.set_title(f"tilt, {piles}: % = window area / pile area", fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
