@@ -74,11 +74,26 @@ template <int W>
 void apply_packet_impulses(const ContactPacket<W>* packets, std::size_t count,
                            BodyVelocity* bodies);
 
+// The accelerated method's extrapolation of the impulses (Momentum in nlgs.cpp), done by the
+// sweep on each packet right before its update: the update of packet k reads only its own
+// impulses, so extrapolating them there gives the bits of a separate pass over all packets
+// before the sweep, without streaming the packets through the cache once more. prev holds
+// R_prev, 2W doubles per packet (W R_n, then W R_t). none: the update starts from R; record
+// (the momentum's first sweep or a restart): R_prev ← R, and from R; extrapolate: R_prev ← R,
+// and from Z = R + β (R − R_prev).
+enum class MomentumStep { none, record, extrapolate };
+struct PacketMomentum {
+  MomentumStep step = MomentumStep::none;
+  double beta = 0.0;
+  double* prev = nullptr;
+};
+
 // One Gauss–Seidel sweep over packets[0..count) in order (backward: in the reverse order, which
-// is the reverse visiting order, since the contacts of a level share no body), relaxation ω.
+// is the reverse visiting order, since the contacts of a level share no body), relaxation ω,
+// each packet's impulses first extrapolated as `momentum` says.
 template <int W>
 void sweep_packets(ContactPacket<W>* packets, std::size_t count, BodyVelocity* bodies, double omega,
-                   bool backward);
+                   bool backward, const PacketMomentum& momentum);
 
 // The check pass's local problems: for each lane, the current impulses R⁻ and the local solution
 // R⁺ (nothing is updated), written at terms[contact_of[W × packet + lane]].

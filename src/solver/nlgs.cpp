@@ -318,34 +318,21 @@ class Momentum {
       : prev_(impulses), prev_bodies_(bodies) {}
 
   // Before a sweep: Z_k from R_k (the packets and bodies as the last sweep left them) and R_{k−1}.
-  void extrapolate(ContactPacket<W>* packets, std::size_t count, std::vector<BodyVelocity>& bodies,
-                   std::int32_t n_disks) {
+  // The disks' velocities are extrapolated here, all before the sweep, as the sweep's first
+  // update of a disk must find them; the packets' impulses by the sweep itself, each packet's
+  // right before its update (PacketMomentum, contact_packet.hpp), as it returns.
+  PacketMomentum extrapolate(std::size_t count, std::vector<BodyVelocity>& bodies,
+                             std::int32_t n_disks) {
     if (!has_prev_) {  // θ = 1: Z = R, recorded
       prev_.resize(2 * W * count);
       prev_bodies_.assign(bodies.begin(), bodies.begin() + n_disks);
-      for (std::size_t q = 0; q < count; ++q)
-        for (int l = 0; l < W; ++l) {
-          prev_[2 * W * q + l] = packets[q].rn[l];
-          prev_[2 * W * q + W + l] = packets[q].rt[l];
-        }
       theta_ = 1.0;
       has_prev_ = true;
-      return;
+      return {MomentumStep::record, 0.0, prev_.data()};
     }
     const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta_ * theta_));
     const double beta = (theta_ - 1.0) / theta_next;
     theta_ = theta_next;
-    for (std::size_t q = 0; q < count; ++q) {
-      ContactPacket<W>& c = packets[q];
-      double* prev = &prev_[2 * W * q];
-      for (int l = 0; l < W; ++l) {
-        const double rn = c.rn[l], rt = c.rt[l];
-        c.rn[l] = rn + beta * (rn - prev[l]);
-        c.rt[l] = rt + beta * (rt - prev[W + l]);
-        prev[l] = rn;
-        prev[W + l] = rt;
-      }
-    }
     for (std::int32_t b = 0; b < n_disks; ++b) {
       BodyVelocity& v = bodies[b];
       BodyVelocity& old = prev_bodies_[b];
@@ -355,6 +342,7 @@ class Momentum {
       v.w += beta * (now.w - old.w);
       old = now;
     }
+    return {MomentumStep::extrapolate, beta, prev_.data()};
   }
 
   void reset() { has_prev_ = false; }
@@ -487,9 +475,10 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
         packed = packets<W>(ws).data();
         momentum.reset();  // its R_{k−1} is by lane of the old layout
       }
+      PacketMomentum extrapolation;
       if (accelerating()) {
         if (stats.accelerated_sweeps == 0) best.start<W>(ws);
-        momentum.extrapolate(packed, ws.packet_count, p.bodies, n_disks);
+        extrapolation = momentum.extrapolate(ws.packet_count, p.bodies, n_disks);
         ++stats.accelerated_sweeps;
         exact_velocities = false;
       } else if (!exact_velocities) {  // the budget is spent: the fallback
@@ -500,7 +489,7 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
       }
       sweep_packets<W>(packed, ws.packet_count, p.bodies.data(),
                        fallen_back ? kFallbackRelaxation * s.relaxation : s.relaxation,
-                       backward_sweep(s.order, stats.sweeps));
+                       backward_sweep(s.order, stats.sweeps), extrapolation);
     }
     const auto t1 = Clock::now();
     stats.norms = check<W>(p, ws, s.tol);

@@ -20,13 +20,13 @@ struct Lanes {
 };
 
 template <int W>
-[[gnu::always_inline]] inline typename Lanes<W>::d load(const double (&x)[W]) {
+[[gnu::always_inline]] inline typename Lanes<W>::d load(const double* x) {
   typename Lanes<W>::d v;
   std::memcpy(&v, x, sizeof v);
   return v;
 }
 template <int W>
-[[gnu::always_inline]] inline void store(double (&x)[W], typename Lanes<W>::d v) {
+[[gnu::always_inline]] inline void store(double* x, typename Lanes<W>::d v) {
   std::memcpy(x, &v, sizeof v);
 }
 
@@ -105,8 +105,9 @@ template <int W>
   scatter<W>(bodies, idx, &BodyVelocity::w, v.w);
 }
 
-// The local problems of a packet (local_update.hpp, lane by lane): the bodies' velocities, the
-// local velocity, the trial impulses and coulomb_projection (local_law.hpp). For a wall contact
+// The local problems of a packet (local_update.hpp, lane by lane) from its current impulses
+// rn0, rt0: the bodies' velocities, the local velocity, the trial impulses and
+// coulomb_projection (local_law.hpp). For a wall contact
 // (kWall) body a is immovable and all zero: its terms are exact zeros (v_b − (+0) = v_b, r_a ω_a =
 // +0), so they are left out, which gives the same bits.
 template <int W>
@@ -119,7 +120,9 @@ struct LaneSolution {
 
 template <int W, bool kWall>
 [[gnu::always_inline]] inline LaneSolution<W> solve_lanes(const ContactPacket<W>& c,
-                                                          const BodyVelocity* bodies) {
+                                                          const BodyVelocity* bodies,
+                                                          typename Lanes<W>::d rn0,
+                                                          typename Lanes<W>::d rt0) {
   using D = typename Lanes<W>::d;
   LaneSolution<W> s{};
   s.b = gather_velocities<W>(bodies, c.b);
@@ -134,8 +137,8 @@ template <int W, bool kWall>
     un = dvx * nx + dvy * ny;
     ut = dvy * nx - dvx * ny - load<W>(c.ra) * s.a.w - rb * s.b.w;
   }
-  s.rn0 = load<W>(c.rn);
-  s.rt0 = load<W>(c.rt);
+  s.rn0 = rn0;
+  s.rt0 = rt0;
   const D rn_trial = s.rn0 - (un + load<W>(c.gap_term)) * load<W>(c.inv_w_nn);
   const D rt_trial = s.rt0 - ut * load<W>(c.inv_w_tt);
   const auto law = coulomb_projection<VectorOps<W>>(rn_trial, rt_trial, load<W>(c.mu));
@@ -184,12 +187,41 @@ template <int W, bool kPlain>
   }
 }
 
-// One NLGS update of the packet: local solution, relaxation, velocities.
-template <int W, bool kWall, bool kPlain>
-[[gnu::always_inline]] inline void update(ContactPacket<W>& c, BodyVelocity* bodies,
-                                          typename Lanes<W>::d omega, typename Lanes<W>::d keep) {
+// The impulses a packet's update starts from: R, or with the momentum (PacketMomentum) the
+// extrapolation Z = R + β (R − R_prev) of Momentum::extrapolate's former separate pass, the same
+// operations lane by lane, R_prev ← R (record: Z = R, R_prev ← R).
+template <int W, MomentumStep kStep>
+[[gnu::always_inline]] inline void start_impulses(const ContactPacket<W>& c,
+                                                  const PacketMomentum& m, std::size_t k,
+                                                  typename Lanes<W>::d& rn,
+                                                  typename Lanes<W>::d& rt) {
+  using D = typename Lanes<W>::d;
+  rn = load<W>(c.rn);
+  rt = load<W>(c.rt);
+  if constexpr (kStep != MomentumStep::none) {
+    double* prev = m.prev + 2 * W * k;
+    if constexpr (kStep == MomentumStep::extrapolate) {
+      const D beta = D{} + m.beta, rn_prev = load<W>(prev), rt_prev = load<W>(prev + W);
+      store<W>(prev, rn);
+      store<W>(prev + W, rt);
+      rn = rn + beta * (rn - rn_prev);
+      rt = rt + beta * (rt - rt_prev);
+    } else {
+      store<W>(prev, rn);
+      store<W>(prev + W, rt);
+    }
+  }
+}
+
+// One NLGS update of packet k: its starting impulses, local solution, relaxation, velocities.
+template <int W, bool kWall, bool kPlain, MomentumStep kStep>
+[[gnu::always_inline]] inline void update(ContactPacket<W>& c, std::size_t k, BodyVelocity* bodies,
+                                          typename Lanes<W>::d omega, typename Lanes<W>::d keep,
+                                          const PacketMomentum& m) {
   using M = typename Lanes<W>::m;
-  LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies);
+  typename Lanes<W>::d rn0, rt0;
+  start_impulses<W, kStep>(c, m, k, rn0, rt0);
+  LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies, rn0, rt0);
   typename Lanes<W>::d rn, rt;
   relax<W, kPlain>(s, omega, keep, rn, rt);
   push<W, kWall>(c, rn - s.rn0, rt - s.rt0, s.a, s.b, bodies);
@@ -211,7 +243,7 @@ template <int W, bool kWall>
 [[gnu::always_inline]] inline void write_terms(const ContactPacket<W>& c,
                                                const BodyVelocity* bodies,
                                                const std::uint32_t* contact_of, LocalTerms* terms) {
-  const LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies);
+  const LaneSolution<W> s = solve_lanes<W, kWall>(c, bodies, load<W>(c.rn), load<W>(c.rt));
   for (int l = 0; l < W; ++l)
     terms[contact_of[l]] = {s.rn0[l], s.rt0[l], s.rn_local[l], s.rt_local[l]};
 }
@@ -240,32 +272,49 @@ template <int W>
   });
 }
 
-template <int W, bool kBackward>
+template <int W, bool kBackward, MomentumStep kStep>
 [[gnu::always_inline]] inline void sweep_packets_in(ContactPacket<W>* packets, std::size_t count,
-                                                    BodyVelocity* bodies, double omega) {
+                                                    BodyVelocity* bodies, double omega,
+                                                    const PacketMomentum& m) {
   using D = typename Lanes<W>::d;
   const D w = D{} + omega, keep = D{} + (1.0 - omega);
   if (omega == 1.0) {
     auto plain = [&]<bool kWall>(std::size_t k) {
-      update<W, kWall, true>(packets[k], bodies, w, keep);
+      update<W, kWall, true, kStep>(packets[k], k, bodies, w, keep, m);
     };
     for_each_packet<W, decltype(plain)&, kBackward>(count, packets, plain);
   } else {
     auto relaxed = [&]<bool kWall>(std::size_t k) {
-      update<W, kWall, false>(packets[k], bodies, w, keep);
+      update<W, kWall, false, kStep>(packets[k], k, bodies, w, keep, m);
     };
     for_each_packet<W, decltype(relaxed)&, kBackward>(count, packets, relaxed);
+  }
+}
+
+template <int W, MomentumStep kStep>
+[[gnu::always_inline]] inline void sweep_packets_step(ContactPacket<W>* packets, std::size_t count,
+                                                      BodyVelocity* bodies, double omega,
+                                                      bool backward, const PacketMomentum& m) {
+  if (backward) {
+    sweep_packets_in<W, true, kStep>(packets, count, bodies, omega, m);
+  } else {
+    sweep_packets_in<W, false, kStep>(packets, count, bodies, omega, m);
   }
 }
 
 template <int W>
 [[gnu::always_inline]] inline void sweep_packets_impl(ContactPacket<W>* packets, std::size_t count,
                                                       BodyVelocity* bodies, double omega,
-                                                      bool backward) {
-  if (backward) {
-    sweep_packets_in<W, true>(packets, count, bodies, omega);
-  } else {
-    sweep_packets_in<W, false>(packets, count, bodies, omega);
+                                                      bool backward, const PacketMomentum& m) {
+  switch (m.step) {
+    case MomentumStep::none:
+      return sweep_packets_step<W, MomentumStep::none>(packets, count, bodies, omega, backward, m);
+    case MomentumStep::record:
+      return sweep_packets_step<W, MomentumStep::record>(packets, count, bodies, omega, backward,
+                                                         m);
+    case MomentumStep::extrapolate:
+      return sweep_packets_step<W, MomentumStep::extrapolate>(packets, count, bodies, omega,
+                                                              backward, m);
   }
 }
 
@@ -291,8 +340,8 @@ template <int W>
   }                                                                                           \
   template <>                                                                                 \
   void sweep_packets<W>(ContactPacket<W> * packets, std::size_t count, BodyVelocity * bodies, \
-                        double omega, bool backward) {                                        \
-    sweep_packets_impl<W>(packets, count, bodies, omega, backward);                           \
+                        double omega, bool backward, const PacketMomentum& momentum) {        \
+    sweep_packets_impl<W>(packets, count, bodies, omega, backward, momentum);                 \
   }                                                                                           \
   template <>                                                                                 \
   void local_terms<W>(const ContactPacket<W>* packets, std::size_t count,                     \

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -176,6 +177,131 @@ void expect_matches_reference(const SweepCase& sc, int lanes) {
     expect_bitwise_equal(fresh, expected);
   }
 }
+
+// The accelerated method (SolverMethod::accelerated) written from its definition (nlgs.cpp,
+// Momentum) on the textbook sweep above, so that the sweep's fused extrapolation of the packets'
+// impulses (PacketMomentum, contact_packet.hpp) is checked against the plain expressions: before
+// each sweep from sweep `accelerate_after` on, θ' = (1 + √(1 + 4θ²))/2, β = (θ − 1)/θ',
+// Z = R + β (R − R_prev) for every contact and the same for every disk's velocities, R_prev = R;
+// the first such sweep and the one after a restart only record R_prev = R (θ = 1). A check every
+// `check_every` sweeps restarts the momentum when its criterion ratio (the reference norms)
+// rose above 1.2 times the last check's (kRestartRise). At the end the velocities are
+// v_free + M⁻¹ H R, summed in the visiting order as the solver's packets do.
+struct AcceleratedCase {
+  bool shuffle;
+  int accelerate_after;
+  int check_every;
+  int sweeps;
+  SweepOrder direction;
+};
+
+struct ReferenceMomentum {
+  std::vector<double> rn, rt;   // R_prev
+  std::vector<BodyVelocity> v;  // v(R_prev) of the disks
+  double theta = 1.0, last_ratio = std::numeric_limits<double>::infinity();
+  bool has_prev = false;
+
+  void extrapolate(ContactProblem& p, std::size_t n_disks) {
+    if (!has_prev) {
+      rn.clear();
+      rt.clear();
+      for (const Contact& c : p.contacts) {
+        rn.push_back(c.rn);
+        rt.push_back(c.rt);
+      }
+      v.assign(p.bodies.begin(), p.bodies.begin() + static_cast<std::ptrdiff_t>(n_disks));
+      theta = 1.0;
+      has_prev = true;
+      return;
+    }
+    const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta * theta));
+    const double beta = (theta - 1.0) / theta_next;
+    theta = theta_next;
+    for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+      Contact& c = p.contacts[k];
+      const double r_n = c.rn, r_t = c.rt;
+      c.rn = r_n + beta * (r_n - rn[k]);
+      c.rt = r_t + beta * (r_t - rt[k]);
+      rn[k] = r_n;
+      rt[k] = r_t;
+    }
+    for (std::size_t b = 0; b < n_disks; ++b) {
+      BodyVelocity& now = p.bodies[b];
+      const BodyVelocity was = now;
+      now.vx = was.vx + beta * (was.vx - v[b].vx);
+      now.vy = was.vy + beta * (was.vy - v[b].vy);
+      now.w = was.w + beta * (was.w - v[b].w);
+      v[b] = was;
+    }
+  }
+
+  // After a check with this ratio.
+  void checked(double ratio) {
+    if (ratio > 1.2 * last_ratio) has_prev = false;
+    last_ratio = ratio;
+  }
+};
+
+class AcceleratedSweepMatchesReference : public testing::TestWithParam<AcceleratedCase> {};
+
+TEST_P(AcceleratedSweepMatchesReference, BitForBit) {
+  const AcceleratedCase ac = GetParam();
+  int restarts = 0, accelerated = 0;
+  for (int lanes : {0, 2, 4}) {
+    if (lanes == 4 && !wide_packets_available()) continue;
+    SCOPED_TRACE(testing::Message() << "lanes " << lanes);
+    SolverWorkspace reused;
+    reused.lanes = lanes;
+    for (const ContactProblem& captured : captured_problems()) {
+      SolverSettings s;
+      s.method = SolverMethod::accelerated;
+      s.shuffle = ac.shuffle;
+      s.shuffle_seed = 99;
+      s.max_sweeps = ac.sweeps;
+      s.cadence = CheckCadence::fixed;
+      s.check_every = ac.check_every;
+      s.order = ac.direction;
+      s.accelerate_after = ac.accelerate_after;
+      s.accelerate_sweeps = ac.sweeps;  // no fallback: the momentum to the last sweep
+      s.tol = 1e-300;                   // never converged before the cap
+      ContactProblem solved = captured, expected = captured;
+      const SolveStats stats = solve_contacts(solved, s, reused);
+      restarts += stats.restarts;
+      accelerated += stats.accelerated_sweeps;
+      reference_warm_start(expected);
+      std::vector<std::uint32_t> order = visiting_order(expected.contacts.size(), ac.shuffle, 99);
+      if (ac.direction == SweepOrder::backward) std::reverse(order.begin(), order.end());
+      const std::size_t n_disks = expected.bodies.size() - kWallCount;
+      ReferenceMomentum momentum;
+      for (int k = 0; k < ac.sweeps; ++k) {
+        if (k >= ac.accelerate_after) momentum.extrapolate(expected, n_disks);
+        reference_sweep(expected, order, 1.0);
+        if ((k + 1) % ac.check_every == 0 && k + 1 >= ac.accelerate_after)
+          momentum.checked(criterion_ratio(convergence_norms(expected, s.tol), s.norm));
+      }
+      // v = v_free + M⁻¹ H R: the warm start of the contacts in the forward visiting order.
+      if (ac.direction == SweepOrder::backward) std::reverse(order.begin(), order.end());
+      ContactProblem ordered = captured;
+      for (std::size_t k = 0; k < order.size(); ++k)
+        ordered.contacts[k] = expected.contacts[order[k]];
+      reference_warm_start(ordered);
+      expected.bodies = ordered.bodies;
+      SCOPED_TRACE(testing::Message() << captured.contacts.size() << " contacts");
+      expect_bitwise_equal(solved, expected);
+      if (HasFailure()) return;
+    }
+  }
+  // The comparison covers the extrapolating sweeps and the restarts (record sweeps after the
+  // first).
+  EXPECT_GT(accelerated, 0);
+  EXPECT_GT(restarts, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Momentum, AcceleratedSweepMatchesReference,
+                         testing::Values(AcceleratedCase{false, 0, 2, 40, SweepOrder::forward},
+                                         AcceleratedCase{false, 3, 5, 40, SweepOrder::backward},
+                                         AcceleratedCase{true, 10, 10, 60, SweepOrder::backward},
+                                         AcceleratedCase{true, 2, 3, 30, SweepOrder::forward}));
 
 // The solver relies on wall bodies being immovable; a problem that breaks this is refused
 // rather than solved wrongly.
