@@ -249,7 +249,8 @@ template <int W, bool kWall>
 }
 
 // Calls f<true>(k) on wall packets and f<false>(k) on the others, in order (kBackward: in the
-// reverse order).
+// reverse order). The lambdas given are always_inline: with the momentum's variants of the sweep
+// GCC stopped inlining them, and a call per packet made the plain sweep 9 % slower.
 template <int W, class F, bool kBackward = false>
 [[gnu::always_inline]] inline void for_each_packet(std::size_t count,
                                                    const ContactPacket<W>* packets, F&& f) {
@@ -267,9 +268,10 @@ template <int W>
 [[gnu::always_inline]] inline void apply_packet_impulses_impl(const ContactPacket<W>* packets,
                                                               std::size_t count,
                                                               BodyVelocity* bodies) {
-  for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
-    apply_impulses<W, kWall>(packets[k], bodies);
-  });
+  for_each_packet<W>(
+      count, packets, [&]<bool kWall>(std::size_t k) __attribute__((always_inline)) {
+        apply_impulses<W, kWall>(packets[k], bodies);
+      });
 }
 
 template <int W, bool kBackward, MomentumStep kStep>
@@ -279,12 +281,12 @@ template <int W, bool kBackward, MomentumStep kStep>
   using D = typename Lanes<W>::d;
   const D w = D{} + omega, keep = D{} + (1.0 - omega);
   if (omega == 1.0) {
-    auto plain = [&]<bool kWall>(std::size_t k) {
+    auto plain = [&]<bool kWall>(std::size_t k) __attribute__((always_inline)) {
       update<W, kWall, true, kStep>(packets[k], k, bodies, w, keep, m);
     };
     for_each_packet<W, decltype(plain)&, kBackward>(count, packets, plain);
   } else {
-    auto relaxed = [&]<bool kWall>(std::size_t k) {
+    auto relaxed = [&]<bool kWall>(std::size_t k) __attribute__((always_inline)) {
       update<W, kWall, false, kStep>(packets[k], k, bodies, w, keep, m);
     };
     for_each_packet<W, decltype(relaxed)&, kBackward>(count, packets, relaxed);
@@ -323,9 +325,10 @@ template <int W>
                                                     std::size_t count, const BodyVelocity* bodies,
                                                     const std::uint32_t* contact_of,
                                                     LocalTerms* terms) {
-  for_each_packet<W>(count, packets, [&]<bool kWall>(std::size_t k) {
-    write_terms<W, kWall>(packets[k], bodies, contact_of + W * k, terms);
-  });
+  for_each_packet<W>(
+      count, packets, [&]<bool kWall>(std::size_t k) __attribute__((always_inline)) {
+        write_terms<W, kWall>(packets[k], bodies, contact_of + W * k, terms);
+      });
 }
 
 }  // namespace
