@@ -187,9 +187,9 @@ template <int W, bool kPlain>
   }
 }
 
-// The impulses a packet's update starts from: R, or with the momentum (PacketMomentum) the
-// extrapolation Z = R + β (R − R_prev) of Momentum::extrapolate's former separate pass, the same
-// operations lane by lane, R_prev ← R (record: Z = R, R_prev ← R).
+// The impulses a packet's update starts from: R, or with the momentum (PacketMomentum) Nesterov's
+// extrapolation Z = R + β (R − R_prev) lane by lane (Momentum, nlgs.cpp; written out contact by
+// contact in tests/solver/sweep_test.cpp), R_prev ← R (record: Z = R, R_prev ← R).
 template <int W, MomentumStep kStep>
 [[gnu::always_inline]] inline void start_impulses(const ContactPacket<W>& c,
                                                   const PacketMomentum& m, std::size_t k,
