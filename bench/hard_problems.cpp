@@ -161,6 +161,26 @@ std::vector<Method> methods() {
   damped.order = SweepOrder::backward;
   damped.relaxation = 0.8;
   m.push_back({"backward_fixed10_w0.8", damped});
+  // Settings alone on the steps the defaults do not solve: stronger under-relaxation, and the
+  // damped sweeps in a new random order every 50 sweeps.
+  SolverSettings damped_more = damped;
+  damped_more.relaxation = 0.5;
+  m.push_back({"backward_fixed10_w0.5", damped_more});
+  SolverSettings damped_scrambled = damped;
+  damped_scrambled.scramble_every = 50;
+  m.push_back({"backward_fixed10_w0.8_scramble50", damped_scrambled});
+  // The defaults with the non-smooth Newton (newton.hpp) after N sweeps: N = 1010 right after
+  // the momentum's budget, 2000 after 990 sweeps of its fallback; newton10: plain sweeps, the
+  // Newton after 10 of them (nearly from the warm start).
+  for (int after : {1010, 2000}) {
+    SolverSettings newton;
+    newton.newton_after = after;
+    m.push_back({fmt::format("newton{}", after), newton});
+  }
+  SolverSettings newton_early = reference_nlgs();
+  newton_early.order = SweepOrder::backward;
+  newton_early.newton_after = 10;
+  m.push_back({"newton10", newton_early});
   return m;
 }
 
@@ -184,22 +204,30 @@ Result solve_timed(const ContactProblem& problem, const SolverSettings& s, int r
   return r;
 }
 
-constexpr const char* kOldHeader =
-    "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
-    "ref_maxm_dv,ref_converged";
+// The header of the results, and the headers before the columns of the accelerated method and
+// before those of the Newton.
 constexpr const char* kHeader =
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
-    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts";
+    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts,newton_iterations,newton_products";
+constexpr const char* kOldHeaders[] = {
+    "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
+    "ref_maxm_dv,ref_converged",
+    "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
+    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts"};
 
-// A results file written before the columns of the accelerated method: its rows get
-// accelerated_sweeps = restarts = 0 (the plain NLGS methods it holds did none).
+// A results file written before the newer columns: its rows get 0 in them (the methods it holds
+// did no accelerated sweep, restart or Newton step).
 void upgrade_header(const fs::path& csv) {
   std::ifstream in(csv);
   std::string line;
-  if (!std::getline(in, line) || line != kOldHeader) return;
+  if (!std::getline(in, line)) return;
+  std::string padding;
+  if (line == kOldHeaders[0]) padding = ",0,0,0,0";
+  if (line == kOldHeaders[1]) padding = ",0,0";
+  if (padding.empty()) return;
   std::string text = std::string(kHeader) + "\n";
   while (std::getline(in, line))
-    if (!line.empty()) text += line + ",0,0\n";
+    if (!line.empty()) text += line + padding + "\n";
   in.close();
   std::ofstream(csv, std::ios::trunc) << text;
 }
@@ -231,6 +259,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
              ms.end());
   std::vector<double> total_ms(ms.size(), 0.0), total_sweeps(ms.size(), 0.0);
   std::vector<double> total_accelerated(ms.size(), 0.0), total_checks(ms.size(), 0.0);
+  std::vector<double> total_products(ms.size(), 0.0), max_work(ms.size(), 0.0);
   std::vector<int> failed(ms.size(), 0);
   std::vector<std::vector<double>> times(ms.size()), ratios(ms.size());
   for (const fs::path& f : files) {
@@ -238,24 +267,27 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
     for (std::size_t m = 0; m < ms.size(); ++m) {
       const Result r = solve_timed(p, ms[m].settings, repeats);
       const bool ref_ok = is_converged(r.reference, ms[m].settings.norm);
-      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{}\n",
+      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{},{},{}\n",
                          f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
                          r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
                          1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
-                         ref_ok, r.stats.accelerated_sweeps, r.stats.restarts);
+                         ref_ok, r.stats.accelerated_sweeps, r.stats.restarts,
+                         r.stats.newton_iterations, r.stats.newton_products);
       total_ms[m] += r.ms;
       total_sweeps[m] += r.stats.sweeps;
       total_accelerated[m] += r.stats.accelerated_sweeps;
       total_checks[m] += r.stats.checks;
+      total_products[m] += r.stats.newton_products;
+      max_work[m] = std::max<double>(max_work[m], r.stats.sweeps + r.stats.newton_products);
       failed[m] += !(r.stats.converged && ref_ok);
       times[m].push_back(r.ms);
       ratios[m].push_back(times[0].back() / r.ms);
       fmt::print(
           "{:34s} {:22s} {:6d} sweeps {:4d} checks {:5d} accelerated {:3d} restarts "
-          "{:9.2f} ms {}\n",
+          "{:3d} newton {:5d} products {:9.2f} ms {}\n",
           f.filename().string(), ms[m].name, r.stats.sweeps, r.stats.checks,
-          r.stats.accelerated_sweeps, r.stats.restarts, r.ms,
-          r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
+          r.stats.accelerated_sweeps, r.stats.restarts, r.stats.newton_iterations,
+          r.stats.newton_products, r.ms, r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
     }
   }
   // Speed-up: total time of the first method over this one's; and the median of the per-problem
@@ -263,11 +295,13 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
   fmt::print("\n{} problems; mean per problem:\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
     fmt::print(
-        "  {:22s} {:7.1f} sweeps {:6.1f} checks {:7.1f} accelerated {:8.2f} ms (median {:7.2f})  "
-        "speed-up {:5.2f} (median {:5.2f})  not converged {}\n",
+        "  {:22s} {:7.1f} sweeps {:6.1f} checks {:7.1f} accelerated {:7.1f} Newton products "
+        "(max sweeps + products {:5.0f}) {:8.2f} ms (median {:7.2f})  speed-up {:5.2f} (median "
+        "{:5.2f})  not converged {}\n",
         ms[m].name, total_sweeps[m] / files.size(), total_checks[m] / files.size(),
-        total_accelerated[m] / files.size(), total_ms[m] / files.size(), median(times[m]),
-        total_ms[0] / total_ms[m], median(ratios[m]), failed[m]);
+        total_accelerated[m] / files.size(), total_products[m] / files.size(), max_work[m],
+        total_ms[m] / files.size(), median(times[m]), total_ms[0] / total_ms[m],
+        median(ratios[m]), failed[m]);
   return 0;
 }
 

@@ -61,6 +61,10 @@ struct SolverSettings {
   SolverMethod method = SolverMethod::accelerated;  // plain sweeps, or with momentum on hard steps
   int accelerate_after = 10;                        // accelerated: plain sweeps before the momentum
   int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
+  // Sweeps after which a solve still not converged goes on with the non-smooth Newton of
+  // newton.hpp from where the sweeps stopped, for up to max_sweeps − newton_after products by W
+  // (0 = never: opt-in).
+  int newton_after = 0;
 };
 
 struct SolveStats {
@@ -73,6 +77,8 @@ struct SolveStats {
   double check_seconds = 0;    // time in check passes
   int accelerated_sweeps = 0;  // accelerated: sweeps started from extrapolated impulses
   int restarts = 0;            // accelerated: momentum restarts
+  int newton_iterations = 0;   // newton_after: Newton steps
+  int newton_products = 0;     // newton_after: passes over the contacts of the Newton (newton.hpp)
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
