@@ -169,18 +169,13 @@ std::vector<Method> methods() {
   SolverSettings damped_scrambled = damped;
   damped_scrambled.scramble_every = 50;
   m.push_back({"backward_fixed10_w0.8_scramble50", damped_scrambled});
-  // The defaults with the non-smooth Newton (newton.hpp) after N sweeps: N = 1010 right after
-  // the momentum's budget, 2000 after 990 sweeps of its fallback; newton10: plain sweeps, the
-  // Newton after 10 of them (nearly from the warm start).
+  // The defaults with Anderson-accelerated sweeps (anderson.hpp) after N sweeps: N = 1010 right
+  // after the momentum's budget (instead of its fallback), 2000 after 990 sweeps of the fallback.
   for (int after : {1010, 2000}) {
-    SolverSettings newton;
-    newton.newton_after = after;
-    m.push_back({fmt::format("newton{}", after), newton});
+    SolverSettings anderson;
+    anderson.anderson_after = after;
+    m.push_back({fmt::format("anderson{}", after), anderson});
   }
-  SolverSettings newton_early = reference_nlgs();
-  newton_early.order = SweepOrder::backward;
-  newton_early.newton_after = 10;
-  m.push_back({"newton10", newton_early});
   return m;
 }
 
@@ -205,10 +200,10 @@ Result solve_timed(const ContactProblem& problem, const SolverSettings& s, int r
 }
 
 // The header of the results, and the headers before the columns of the accelerated method and
-// before those of the Newton.
+// before that of the Anderson mixing.
 constexpr const char* kHeader =
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
-    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts,newton_iterations,newton_products";
+    "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts,anderson_sweeps";
 constexpr const char* kOldHeaders[] = {
     "problem,contacts,method,sweeps,checks,converged,ms,sweep_ms,check_ms,ref_quad_dv,"
     "ref_maxm_dv,ref_converged",
@@ -216,14 +211,14 @@ constexpr const char* kOldHeaders[] = {
     "ref_maxm_dv,ref_converged,accelerated_sweeps,restarts"};
 
 // A results file written before the newer columns: its rows get 0 in them (the methods it holds
-// did no accelerated sweep, restart or Newton step).
+// did no accelerated sweep, restart or Anderson sweep).
 void upgrade_header(const fs::path& csv) {
   std::ifstream in(csv);
   std::string line;
   if (!std::getline(in, line)) return;
   std::string padding;
-  if (line == kOldHeaders[0]) padding = ",0,0,0,0";
-  if (line == kOldHeaders[1]) padding = ",0,0";
+  if (line == kOldHeaders[0]) padding = ",0,0,0";
+  if (line == kOldHeaders[1]) padding = ",0";
   if (padding.empty()) return;
   std::string text = std::string(kHeader) + "\n";
   while (std::getline(in, line))
@@ -259,7 +254,7 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
              ms.end());
   std::vector<double> total_ms(ms.size(), 0.0), total_sweeps(ms.size(), 0.0);
   std::vector<double> total_accelerated(ms.size(), 0.0), total_checks(ms.size(), 0.0);
-  std::vector<double> total_products(ms.size(), 0.0), max_work(ms.size(), 0.0);
+  std::vector<double> total_anderson(ms.size(), 0.0), max_sweeps(ms.size(), 0.0);
   std::vector<int> failed(ms.size(), 0);
   std::vector<std::vector<double>> times(ms.size()), ratios(ms.size());
   for (const fs::path& f : files) {
@@ -267,27 +262,27 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
     for (std::size_t m = 0; m < ms.size(); ++m) {
       const Result r = solve_timed(p, ms[m].settings, repeats);
       const bool ref_ok = is_converged(r.reference, ms[m].settings.norm);
-      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{},{},{}\n",
+      out << fmt::format("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.4g},{:.4g},{},{},{},{}\n",
                          f.filename().string(), p.contacts.size(), ms[m].name, r.stats.sweeps,
                          r.stats.checks, r.stats.converged, r.ms, 1e3 * r.stats.sweep_seconds,
                          1e3 * r.stats.check_seconds, r.reference.quad_dv, r.reference.maxm_dv,
                          ref_ok, r.stats.accelerated_sweeps, r.stats.restarts,
-                         r.stats.newton_iterations, r.stats.newton_products);
+                         r.stats.anderson_sweeps);
       total_ms[m] += r.ms;
       total_sweeps[m] += r.stats.sweeps;
       total_accelerated[m] += r.stats.accelerated_sweeps;
       total_checks[m] += r.stats.checks;
-      total_products[m] += r.stats.newton_products;
-      max_work[m] = std::max<double>(max_work[m], r.stats.sweeps + r.stats.newton_products);
+      total_anderson[m] += r.stats.anderson_sweeps;
+      max_sweeps[m] = std::max<double>(max_sweeps[m], r.stats.sweeps);
       failed[m] += !(r.stats.converged && ref_ok);
       times[m].push_back(r.ms);
       ratios[m].push_back(times[0].back() / r.ms);
       fmt::print(
           "{:34s} {:22s} {:6d} sweeps {:4d} checks {:5d} accelerated {:3d} restarts "
-          "{:3d} newton {:5d} products {:9.2f} ms {}\n",
+          "{:5d} anderson {:9.2f} ms {}\n",
           f.filename().string(), ms[m].name, r.stats.sweeps, r.stats.checks,
-          r.stats.accelerated_sweeps, r.stats.restarts, r.stats.newton_iterations,
-          r.stats.newton_products, r.ms, r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
+          r.stats.accelerated_sweeps, r.stats.restarts, r.stats.anderson_sweeps, r.ms,
+          r.stats.converged && ref_ok ? "" : "NOT CONVERGED");
     }
   }
   // Speed-up: total time of the first method over this one's; and the median of the per-problem
@@ -295,13 +290,12 @@ int compare(const std::vector<fs::path>& dirs, const fs::path& csv, int repeats,
   fmt::print("\n{} problems; mean per problem:\n", files.size());
   for (std::size_t m = 0; m < ms.size(); ++m)
     fmt::print(
-        "  {:22s} {:7.1f} sweeps {:6.1f} checks {:7.1f} accelerated {:7.1f} Newton products "
-        "(max sweeps + products {:5.0f}) {:8.2f} ms (median {:7.2f})  speed-up {:5.2f} (median "
-        "{:5.2f})  not converged {}\n",
-        ms[m].name, total_sweeps[m] / files.size(), total_checks[m] / files.size(),
-        total_accelerated[m] / files.size(), total_products[m] / files.size(), max_work[m],
-        total_ms[m] / files.size(), median(times[m]), total_ms[0] / total_ms[m],
-        median(ratios[m]), failed[m]);
+        "  {:22s} {:7.1f} sweeps (max {:5.0f}) {:6.1f} checks {:7.1f} accelerated {:7.1f} anderson "
+        "{:8.2f} ms (median {:7.2f})  speed-up {:5.2f} (median {:5.2f})  not converged {}\n",
+        ms[m].name, total_sweeps[m] / files.size(), max_sweeps[m], total_checks[m] / files.size(),
+        total_accelerated[m] / files.size(), total_anderson[m] / files.size(),
+        total_ms[m] / files.size(), median(times[m]), total_ms[0] / total_ms[m], median(ratios[m]),
+        failed[m]);
   return 0;
 }
 

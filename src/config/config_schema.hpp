@@ -166,6 +166,9 @@ void visit_step_fields(RunConfig& c, V& v) {
            "sweeps; same law and criterion)");
   v.field("accelerate_after", s.accelerate_after, non_negative,
           "accelerated: plain sweeps of a step before the momentum starts");
+  v.field("anderson_after", s.anderson_after, non_negative,
+          "sweeps after which a step not yet converged goes on with Anderson-accelerated sweeps "
+          "up to max_sweeps (0 = never; 2000: after 990 sweeps of the momentum's fallback)");
 }
 
 template <class V>

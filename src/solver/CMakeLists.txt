@@ -1,4 +1,4 @@
-add_library(unjam_solver nlgs.cpp newton.cpp contact_packet.cpp contact_slip.cpp moreau_jean.cpp)
+add_library(unjam_solver nlgs.cpp anderson.cpp contact_packet.cpp contact_slip.cpp moreau_jean.cpp)
 target_include_directories(unjam_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unjam_solver PUBLIC unjam_contacts)
 # The four-lane packet kernel in its own translation unit built for AVX (never FMA: the bits must

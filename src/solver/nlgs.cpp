@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
+#include "anderson.hpp"
 #include "box.hpp"
 #include "convergence.hpp"
 #include "local_update.hpp"
-#include "newton.hpp"
 #include "rng.hpp"
 
 namespace unjam {
@@ -599,23 +598,14 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
 
 namespace {
 
-// The Newton's solve after the sweeps (SolverSettings::newton_after), its counts into stats.
-void newton_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
-                     const SolverSettings& s, SolveStats& stats) {
-  NewtonSettings ns;
-  ns.tol = s.tol;
-  ns.norm = s.norm;
-  ns.max_products = s.max_sweeps - stats.sweeps;
-  if (const char* e = std::getenv("NS_MAXSHIFT")) ns.max_shift = std::atof(e);
-  if (const char* e = std::getenv("NS_SWEEPS")) ns.stall_sweeps = std::atoi(e);
-  if (const char* e = std::getenv("NS_OMEGA")) ns.stall_relaxation = std::atof(e);
-  if (const char* e = std::getenv("NS_SHIFT")) ns.shift = std::atof(e);
-  if (const char* e = std::getenv("NS_BUDGET")) ns.max_products = std::atoi(e);
-  const NewtonStats n = solve_newton(p, free, ns);
-  stats.converged = n.converged;
-  stats.norms = n.norms;
-  stats.newton_iterations = n.iterations;
-  stats.newton_products = n.products;
+// The Anderson mixing after the sweeps (SolverSettings::anderson_after), its counts into stats.
+void anderson_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
+                       const SolverSettings& s, SolveStats& stats) {
+  const AndersonStats a = solve_anderson(p, free, s, s.max_sweeps - stats.sweeps);
+  stats.sweeps += a.sweeps;
+  stats.anderson_sweeps = a.sweeps;
+  stats.converged = a.converged;
+  stats.norms = a.norms;
   int counts[3] = {0, 0, 0};
   for (const Contact& c : p.contacts) ++counts[static_cast<int>(c.status)];
   stats.open = counts[0];
@@ -640,15 +630,16 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   if (s.method == SolverMethod::accelerated && s.order == SweepOrder::symmetric)
     throw std::invalid_argument(
         "solve_contacts: the accelerated method needs forward or backward sweeps");
-  const bool newton = s.newton_after > 0 && s.newton_after < s.max_sweeps;
+  // anderson_after: the sweeps stop there, and the mixing needs v_free (the accelerated method
+  // keeps the same copy there).
+  const bool anderson = s.anderson_after > 0 && s.anderson_after < s.max_sweeps;
   SolverSettings sweeps = s;
-  std::vector<BodyVelocity> free_velocities;
-  if (newton) {
-    sweeps.max_sweeps = s.newton_after;
-    free_velocities = p.bodies;
+  if (anderson) {
+    sweeps.max_sweeps = s.anderson_after;
+    ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
   }
   SolveStats stats = solve_nlgs(p, sweeps, n_disks, ws);
-  if (newton && !stats.converged) newton_fallback(p, free_velocities, s, stats);
+  if (anderson && !stats.converged) anderson_fallback(p, ws.free_velocities, s, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");

@@ -61,10 +61,10 @@ struct SolverSettings {
   SolverMethod method = SolverMethod::accelerated;  // plain sweeps, or with momentum on hard steps
   int accelerate_after = 10;                        // accelerated: plain sweeps before the momentum
   int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
-  // Sweeps after which a solve still not converged goes on with the non-smooth Newton of
-  // newton.hpp from where the sweeps stopped, for up to max_sweeps − newton_after products by W
-  // (0 = never: opt-in).
-  int newton_after = 0;
+  // Sweeps after which a solve still not converged goes on with Anderson-accelerated sweeps
+  // (anderson.hpp) from where the sweeps stopped, up to max_sweeps in all (0 = never: opt-in).
+  // accelerate_after + accelerate_sweeps: instead of the momentum's fallback.
+  int anderson_after = 0;
 };
 
 struct SolveStats {
@@ -77,8 +77,7 @@ struct SolveStats {
   double check_seconds = 0;    // time in check passes
   int accelerated_sweeps = 0;  // accelerated: sweeps started from extrapolated impulses
   int restarts = 0;            // accelerated: momentum restarts
-  int newton_iterations = 0;   // newton_after: Newton steps
-  int newton_products = 0;     // newton_after: passes over the contacts of the Newton (newton.hpp)
+  int anderson_sweeps = 0;     // anderson_after: sweeps of the Anderson mixing (in `sweeps` too)
 };
 
 // Scratch memory of solve_contacts, kept by the caller between solves so that a step allocates
@@ -109,7 +108,8 @@ struct SolverWorkspace {
   std::vector<std::uint64_t> pairs;  // (a, b) of each contact of the last solve
   std::size_t layout_bodies = 0;     // bodies of the last solve
   int layout_lanes = 0;              // W of the layout; 0: none to reuse
-  // accelerated: v_free, R_{k−1} by lane and v(R_{k−1}) of the momentum, R of the best iterate.
+  // accelerated (and anderson_after): v_free; R_{k−1} by lane and v(R_{k−1}) of the momentum, R
+  // of the best iterate.
   std::vector<BodyVelocity> free_velocities, momentum_bodies;
   std::vector<double> momentum_impulses, momentum_start;
 };

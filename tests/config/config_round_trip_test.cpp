@@ -57,6 +57,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(sa.strict, sb.strict);
   EXPECT_EQ(sa.method, sb.method);
   EXPECT_EQ(sa.accelerate_after, sb.accelerate_after);
+  EXPECT_EQ(sa.anderson_after, sb.anderson_after);
   const ProtocolSettings &pa = a.protocol, &pb = b.protocol;
   EXPECT_EQ(pa.preset, pb.preset);
   EXPECT_EQ(pa.rate_deg_per_step, pb.rate_deg_per_step);
@@ -107,9 +108,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 11 + contact 5 + time 2 + solver 12 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 11 + contact 5 + time 2 + solver 13 + protocol 8 + detector 7 + measure 6
   // + output 8 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 61);
+  EXPECT_EQ(keys, 62);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
@@ -206,6 +207,7 @@ RunConfig awkward_config() {
   s.shuffle_seed = 42u;
   s.strict = true;
   s.accelerate_after = 2147483647;
+  s.anderson_after = 65537;
   c.protocol.preset = ProtocolPreset::custom;
   c.protocol.rate_deg_per_step = 0.0003;
   c.protocol.segments = {{SegmentKind::settle, 0.0, 0.0, 0},
