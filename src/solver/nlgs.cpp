@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "anderson.hpp"
 #include "box.hpp"
 #include "convergence.hpp"
 #include "local_update.hpp"
@@ -584,6 +585,25 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
   return sums.norms(tol);
 }
 
+namespace {
+
+// The Anderson mixing after the sweeps (SolverSettings::anderson_after), its counts into stats.
+void anderson_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
+                       const SolverSettings& s, SolveStats& stats) {
+  const AndersonStats a = solve_anderson(p, free, s, s.max_sweeps - stats.sweeps);
+  stats.sweeps += a.sweeps;
+  stats.anderson_sweeps = a.sweeps;
+  stats.converged = a.converged;
+  stats.norms = a.norms;
+  int counts[3] = {0, 0, 0};
+  for (const Contact& c : p.contacts) ++counts[static_cast<int>(c.status)];
+  stats.open = counts[0];
+  stats.stick = counts[1];
+  stats.slide = counts[2];
+}
+
+}  // namespace
+
 SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s) {
   SolverWorkspace ws;
   return solve_contacts(p, s, ws);
@@ -599,7 +619,16 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   if (s.method == SolverMethod::accelerated && s.order == SweepOrder::symmetric)
     throw std::invalid_argument(
         "solve_contacts: the accelerated method needs forward or backward sweeps");
-  SolveStats stats = solve_nlgs(p, s, n_disks, ws);
+  // anderson_after: the sweeps stop there, and the mixing needs v_free (the accelerated method
+  // keeps the same copy there).
+  const bool anderson = s.anderson_after > 0 && s.anderson_after < s.max_sweeps;
+  SolverSettings sweeps = s;
+  if (anderson) {
+    sweeps.max_sweeps = s.anderson_after;
+    ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
+  }
+  SolveStats stats = solve_nlgs(p, sweeps, n_disks, ws);
+  if (anderson && !stats.converged) anderson_fallback(p, ws.free_velocities, s, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");
