@@ -39,6 +39,7 @@ SolverSettings reference_nlgs() {
   s.cadence = CheckCadence::fixed;
   s.check_every = 10;
   s.order = SweepOrder::forward;
+  s.anderson_after = 0;
   return s;
 }
 

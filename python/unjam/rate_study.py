@@ -10,7 +10,8 @@ evaluated as in report.csv; each is compared with the reference by the differenc
 and its standard error √(s₁²/n₁ + s₂²/n₂) over piles ("differs" when |difference| > 2 standard
 errors). For θ_a and θ_r, whose piles are the same in both ensembles when only the rate
 changes, the paired difference (mean and standard error over the common piles) is given too.
-Writes rates.csv (one row per setting and quantity) and rates.png.
+Writes rates.csv (one row per setting and quantity), rates.md (the same as a Markdown table:
+one column per setting, bold where the difference exceeds two standard errors) and rates.png.
 """
 
 import math
@@ -120,6 +121,33 @@ def study_rows(ensembles):
     return out
 
 
+def _cell(row, reference):
+    if row["quantity"].startswith("unconverged"):
+        return str(int(row["value"]))
+    if not math.isfinite(row["value"]):
+        return "—"
+    cell = f"{row['value']:.3g} ± {row['spread']:.2g}"
+    if row.get("differs") is True:
+        cell = f"**{cell}**"
+    if row["ensemble"] != reference and row["piles"] != 8:
+        cell += f" (n = {row['piles']})"
+    return cell
+
+
+def markdown_table(rows):
+    """The rows of study_rows as a Markdown table, one column per setting."""
+    ensembles = list(dict.fromkeys(r["ensemble"] for r in rows))
+    setting = {r["ensemble"]: r["setting"] for r in rows}
+    lines = ["| quantity | " + " | ".join(setting[e] for e in ensembles) + " |",
+             "|---|" + "---|" * len(ensembles)]
+    for quantity in dict.fromkeys(r["quantity"] for r in rows):
+        by_ensemble = {r["ensemble"]: r for r in rows if r["quantity"] == quantity}
+        unit = next(iter(by_ensemble.values()))["unit"]
+        cells = [_cell(by_ensemble[e], ensembles[0]) if e in by_ensemble else "" for e in ensembles]
+        lines.append(f"| {quantity}{f' [{unit}]' if unit else ''} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def _figure(path, rows):
     import matplotlib
     matplotlib.use("Agg")
@@ -148,6 +176,8 @@ def _figure(path, rows):
 def run_study(ensembles, out):
     rows = study_rows(ensembles)
     write_rows(os.path.join(out, "rates.csv"), rows)
+    with open(os.path.join(out, "rates.md"), "w") as handle:
+        handle.write(markdown_table(rows))
     _figure(os.path.join(out, "rates.png"), rows)
     lines = []
     for row in rows:
@@ -156,5 +186,5 @@ def run_study(ensembles, out):
             lines.append(f"{row['ensemble']:>14s}  {row['quantity'][:55]:55s} {row['value']:.4g} ± "
                          f"{row['spread']:.3g}  Δ {row['difference']:+.3g} ± "
                          f"{row['standard_error']:.2g}{flag}")
-    lines += [os.path.join(out, "rates.csv"), os.path.join(out, "rates.png")]
+    lines += [os.path.join(out, name) for name in ("rates.csv", "rates.md", "rates.png")]
     return lines

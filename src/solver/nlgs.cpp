@@ -620,12 +620,13 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     throw std::invalid_argument(
         "solve_contacts: the accelerated method needs forward or backward sweeps");
   // anderson_after: the sweeps stop there, and the mixing needs v_free (the accelerated method
-  // keeps the same copy there).
+  // copies it into the same place itself).
   const bool anderson = s.anderson_after > 0 && s.anderson_after < s.max_sweeps;
   SolverSettings sweeps = s;
   if (anderson) {
     sweeps.max_sweeps = s.anderson_after;
-    ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
+    if (s.method != SolverMethod::accelerated)
+      ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
   }
   SolveStats stats = solve_nlgs(p, sweeps, n_disks, ws);
   if (anderson && !stats.converged) anderson_fallback(p, ws.free_velocities, s, stats);

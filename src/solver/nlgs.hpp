@@ -62,9 +62,12 @@ struct SolverSettings {
   int accelerate_after = 10;                        // accelerated: plain sweeps before the momentum
   int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
   // Sweeps after which a solve still not converged goes on with Anderson-accelerated sweeps
-  // (anderson.hpp) from where the sweeps stopped, up to max_sweeps in all (0 = never: opt-in).
-  // accelerate_after + accelerate_sweeps: instead of the momentum's fallback.
-  int anderson_after = 0;
+  // (anderson.hpp) from where the sweeps stopped, up to max_sweeps in all (0 = never). The
+  // default 2000 leaves 990 sweeps to the momentum's fallback first: on the 18 steps of 8 quick
+  // tilts that reached the 10 000-sweep cap all 18 converge (the fallback alone: 10), the 61
+  // steps the fallback converges cost the same (1040 sweeps against 1048), and the 8 quick
+  // tilts of master seed 0 end with 0 unconverged steps instead of 17 (bench/hard_problems).
+  int anderson_after = 2000;
 };
 
 struct SolveStats {

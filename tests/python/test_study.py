@@ -319,3 +319,20 @@ class RateStudy(unittest.TestCase):
         self.assertEqual(rate_study.setting_name(half, ref), "h × 0.5")
         self.assertEqual(rate_study.setting_name(tenth, ref), "tol × 0.1")
         self.assertEqual(rate_study.setting_name(slow, ref), "0.0003 °/step")
+
+    def test_markdown_table(self):
+        from unjam import rate_study
+        rows = [
+            {"ensemble": "a", "setting": "0.001 °/step", "quantity": "θ_a", "unit": "°",
+             "value": 21.0, "spread": 1.5, "piles": 8, "differs": False},
+            {"ensemble": "b", "setting": "0.01 °/step", "quantity": "θ_a", "unit": "°",
+             "value": 25.0, "spread": 1.0, "piles": 6, "differs": True},
+            {"ensemble": "a", "setting": "0.001 °/step", "quantity": "unconverged steps",
+             "unit": "", "value": 3.0, "piles": 8},
+        ]
+        lines = rate_study.markdown_table(rows).splitlines()
+        self.assertEqual(lines[0], "| quantity | 0.001 °/step | 0.01 °/step |")
+        # the reference plain; the other bold (it differs) with its pile count (not 8)
+        self.assertEqual(lines[2], "| θ_a [°] | 21 ± 1.5 | **25 ± 1** (n = 6) |")
+        # a count as an integer; no cell where a setting lacks the quantity
+        self.assertEqual(lines[3], "| unconverged steps | 3 |  |")

@@ -193,17 +193,21 @@ TEST(Accelerated, SignoriniCoulombHoldsWithinTheCriterion) {
 // about κ tol of the velocity scale (the largest change from the free velocities), κ the
 // condition number of the pile's scaled Delassus matrix (10²–10³ for these 15 layers; the
 // velocities are compared because the impulses of hyperstatic loops need not be unique).
-// Measured: 3.5e-7; bound 1e-5.
+// Measured: 3.5e-7; bound 1e-5. Without the Anderson mixing (anderson_after = 0): the methods
+// compared are the sweeps and the momentum; the mixing, tuned at the default tolerance, did not
+// reach 1e-9 within 10⁶ sweeps on this pile (measured), where the plain sweeps do.
 TEST(Accelerated, MatchesTheTightNlgsSolution) {
   const Tilted& t = tilted();
   SolverSettings tight;
   tight.tol = 1e-9;
   tight.max_sweeps = 1000000;
+  tight.anderson_after = 0;
   ContactProblem ref = t.problem;
   ASSERT_TRUE(solve_contacts(ref, tight).converged);
   SolverSettings fast = accelerated(10);
   fast.tol = 1e-9;
   fast.max_sweeps = 1000000;
+  fast.anderson_after = 0;
   ContactProblem p = t.problem;
   ASSERT_TRUE(solve_contacts(p, fast).converged);
   double scale = 0.0, diff = 0.0;

@@ -92,12 +92,13 @@ TEST(Anderson, ConvergesOnTheCapturedStepAfterTheMomentum) {
       << "QuadDV " << ref.quad_dv << " MaxmDV " << ref.maxm_dv;
 }
 
-// Opt-in only: a step that converges before anderson_after sweeps is the solve without it, bit
-// for bit; here the captured step through the momentum's fallback (measured: 3970 sweeps), with
-// anderson_after one sweep beyond.
+// A step that converges before anderson_after sweeps is the solve without the mixing, bit for
+// bit; here the captured step through the momentum's fallback alone (anderson_after = 0,
+// measured: 3970 sweeps), against anderson_after one sweep beyond.
 TEST(Anderson, AStepConvergedBeforeItIsUnchanged) {
   ContactProblem a = captured(), b = a;
   SolverSettings s;
+  s.anderson_after = 0;
   const SolveStats sa = solve_contacts(a, s);
   ASSERT_TRUE(sa.converged);
   s.anderson_after = sa.sweeps + 1;

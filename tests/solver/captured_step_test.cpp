@@ -24,14 +24,16 @@ ContactProblem captured() {
                               "tilt_fallback_step.h5");
 }
 
-// The defaults now converge through the fallback (plain under-relaxed sweeps from the best
-// iterate): the momentum spends its whole budget, and the returned impulses meet QM/16 by the
-// reference norms, recomputed from them and the returned velocities (convergence_norms re-solves
-// each contact from scratch). Measured: 1013 sweeps.
+// The momentum's fallback (plain under-relaxed sweeps from the best iterate) converges on its
+// own, without the Anderson mixing (anderson_after = 0): the momentum spends its whole budget,
+// and the returned impulses meet QM/16 by the reference norms, recomputed from them and the
+// returned velocities (convergence_norms re-solves each contact from scratch). Measured: 3970
+// sweeps (1013 with the adaptive cadence it was written with).
 TEST(CapturedStep, FallbackConvergesWhereTheMomentumDoesNot) {
   ContactProblem p = captured();
   ASSERT_GT(p.contacts.size(), 2000u);
-  const SolverSettings s;
+  SolverSettings s;
+  s.anderson_after = 0;
   ASSERT_EQ(s.method, SolverMethod::accelerated);
   const SolveStats st = solve_contacts(p, s);
   EXPECT_TRUE(st.converged);
