@@ -4,10 +4,9 @@ add_executable(unjam main.cpp conventions.cpp run_commands.cpp inspect_command.c
                      convert_command.cpp movie_command.cpp)
 target_link_libraries(unjam PRIVATE unjam_run CLI11::CLI11 fmt::fmt MPI::MPI_CXX)
 target_compile_definitions(unjam PRIVATE UNJAM_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE unjam_cli_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-target_compile_definitions(unjam PRIVATE UNJAM_VERSION="${PROJECT_VERSION}"
-                                         UNJAM_GIT_REVISION="${unjam_cli_revision}")
+add_dependencies(unjam unjam_git_revision)
+target_include_directories(unjam PRIVATE ${UNJAM_REVISION_DIR})
+target_compile_definitions(unjam PRIVATE UNJAM_VERSION="${PROJECT_VERSION}")
 
 # cmake --install: the program, its bash completion and man page, and the Python package (with
 # the compiled module when it is built) where Debian's python3 finds it under the prefix.

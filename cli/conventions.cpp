@@ -7,12 +7,10 @@
 #include <vector>
 
 #include "config_text.hpp"
+#include "git_revision.hpp"
 
 #ifndef UNJAM_VERSION
 #define UNJAM_VERSION "unknown"
-#endif
-#ifndef UNJAM_GIT_REVISION
-#define UNJAM_GIT_REVISION "unknown"
 #endif
 
 namespace unjam::cli {

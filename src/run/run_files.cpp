@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "atomic_file.hpp"
+#include "git_revision.hpp"
 #include "json_writer.hpp"
 #include "pile_picture.hpp"
 #include "sample.hpp"
@@ -14,9 +15,6 @@
 #include "surface.hpp"
 #include "vtk_writer.hpp"
 
-#ifndef UNJAM_GIT_REVISION
-#define UNJAM_GIT_REVISION "unknown"
-#endif
 #ifndef UNJAM_CXX_FLAGS
 #define UNJAM_CXX_FLAGS "unknown"
 #endif
