@@ -65,8 +65,8 @@ struct SolverSettings {
   // (anderson.hpp) from where the sweeps stopped, up to max_sweeps in all (0 = never). The
   // default 2000 leaves 990 sweeps to the momentum's fallback first: on the 18 steps of 8 quick
   // tilts that reached the 10 000-sweep cap all 18 converge (the fallback alone: 10), the 61
-  // steps the fallback converges cost the same (1040 sweeps against 1048), and the 8 quick
-  // tilts of master seed 0 end with 0 unconverged steps instead of 17 (bench/hard_problems).
+  // steps the fallback converges cost the same (1040 sweeps against 1048); whole tilts of 8
+  // quick piles: 2 unconverged steps instead of 11 (of 8 older piles: 0 instead of 17).
   int anderson_after = 2000;
 };
 
