@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <vector>
 
+#include "captured_step.hpp"
 #include "local_law.hpp"
 #include "local_update.hpp"
 #include "moreau_jean.hpp"
 #include "nlgs.hpp"
-#include "problem_dump.hpp"
 #include "rng.hpp"
 #include "scenes.hpp"
 
@@ -70,16 +70,11 @@ TEST(Anderson, SolvesAColumnInFewSweepsToTheWeightAbove) {
   }
 }
 
-ContactProblem captured() {
-  return read_contact_problem(std::filesystem::path(UNJAM_SOLVER_TEST_DATA) /
-                              "tilt_fallback_step.h5");
-}
-
 // The captured step (captured_step_test.cpp): the momentum spends its 1000 sweeps without
 // converging; with anderson_after = 1010 the mixing takes over instead of the fallback (measured:
 // 144 mixed sweeps) and the returned impulses meet QM/16 by the reference norms.
 TEST(Anderson, ConvergesOnTheCapturedStepAfterTheMomentum) {
-  ContactProblem p = captured();
+  ContactProblem p = test::captured_step();
   SolverSettings s;
   s.anderson_after = s.accelerate_after + s.accelerate_sweeps;
   const SolveStats st = solve_contacts(p, s);
@@ -96,7 +91,7 @@ TEST(Anderson, ConvergesOnTheCapturedStepAfterTheMomentum) {
 // bit; here the captured step through the momentum's fallback alone (anderson_after = 0,
 // measured: 3970 sweeps), against anderson_after one sweep beyond.
 TEST(Anderson, AStepConvergedBeforeItIsUnchanged) {
-  ContactProblem a = captured(), b = a;
+  ContactProblem a = test::captured_step(), b = a;
   SolverSettings s;
   s.anderson_after = 0;
   const SolveStats sa = solve_contacts(a, s);
@@ -125,23 +120,12 @@ TEST(Anderson, AStepConvergedBeforeItIsUnchanged) {
 // |min(W_nn R_n, u_n)| ≤ δ (u_n with the gap term; if R⁺_n > 0 then u_n = −ΔU_n, else
 // W_nn R_n = −ΔU_n and u_n ≥ −δ).
 TEST(Anderson, ReturnedImpulsesObeyTheLaw) {
-  const ContactProblem free = captured();
+  const ContactProblem free = test::captured_step();
   ContactProblem p = free;
   SolverSettings s;
   s.anderson_after = s.accelerate_after + s.accelerate_sweeps;
   ASSERT_TRUE(solve_contacts(p, s).converged);
-  for (const Contact& c : p.contacts) {
-    ASSERT_GE(c.rn, 0.0);
-    ASSERT_LE(std::abs(c.rt), c.mu * c.rn * (1.0 + 1e-12) + 1e-300);
-  }
-  std::vector<BodyVelocity> v = free.bodies;
-  for (const Contact& c : p.contacts) apply_impulse(c, c.rn, c.rt, v[c.a], v[c.b]);
-  double scale = 0.0;
-  for (const BodyVelocity& b : v) scale = std::max({scale, std::abs(b.vx), std::abs(b.vy)});
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    ASSERT_NEAR(v[i].vx, p.bodies[i].vx, 1e-12 * scale) << i;
-    ASSERT_NEAR(v[i].vy, p.bodies[i].vy, 1e-12 * scale) << i;
-  }
+  test::expect_admissible_and_consistent(free, p);
   // QuadWR over the contacts with R̄ ≠ 0, from the returned impulses and their local solutions.
   const double inv_h = 1.0 / p.h;
   double wr2 = 0.0;

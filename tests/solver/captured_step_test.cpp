@@ -4,6 +4,8 @@
 // sweeps there, and the former fallback (plain sweeps from the momentum's start, adaptive
 // cadence) ran to the 10 000-sweep cap; plain NLGS (forward, a check every 10 sweeps) converges
 // in 1000 sweeps.
+#include "captured_step.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,17 +14,10 @@
 #include <vector>
 
 #include "local_law.hpp"
-#include "local_update.hpp"
 #include "nlgs.hpp"
-#include "problem_dump.hpp"
 
 namespace unjam {
 namespace {
-
-ContactProblem captured() {
-  return read_contact_problem(std::filesystem::path(UNJAM_SOLVER_TEST_DATA) /
-                              "tilt_fallback_step.h5");
-}
 
 // The momentum's fallback (plain under-relaxed sweeps from the best iterate) converges on its
 // own, without the Anderson mixing (anderson_after = 0): the momentum spends its whole budget,
@@ -30,7 +25,7 @@ ContactProblem captured() {
 // returned velocities (convergence_norms re-solves each contact from scratch). Measured: 3970
 // sweeps (1013 with the adaptive cadence it was written with).
 TEST(CapturedStep, FallbackConvergesWhereTheMomentumDoesNot) {
-  ContactProblem p = captured();
+  ContactProblem p = test::captured_step();
   ASSERT_GT(p.contacts.size(), 2000u);
   SolverSettings s;
   s.anderson_after = 0;
@@ -50,21 +45,10 @@ TEST(CapturedStep, FallbackConvergesWhereTheMomentumDoesNot) {
 // cone but for the last bits), and the velocities are v_free + M⁻¹ H R to rounding (the sweeps
 // update them contact by contact: 1e-12 of the largest velocity).
 TEST(CapturedStep, ReturnedImpulsesAreAdmissibleAndVelocitiesConsistent) {
-  const ContactProblem free = captured();
+  const ContactProblem free = test::captured_step();
   ContactProblem p = free;
   ASSERT_TRUE(solve_contacts(p, SolverSettings{}).converged);
-  for (const Contact& c : p.contacts) {
-    ASSERT_GE(c.rn, 0.0);
-    ASSERT_LE(std::abs(c.rt), c.mu * c.rn * (1.0 + 1e-12) + 1e-300);
-  }
-  std::vector<BodyVelocity> v = free.bodies;
-  for (const Contact& c : p.contacts) apply_impulse(c, c.rn, c.rt, v[c.a], v[c.b]);
-  double scale = 0.0;
-  for (const BodyVelocity& b : v) scale = std::max({scale, std::abs(b.vx), std::abs(b.vy)});
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    ASSERT_NEAR(v[i].vx, p.bodies[i].vx, 1e-12 * scale) << i;
-    ASSERT_NEAR(v[i].vy, p.bodies[i].vy, 1e-12 * scale) << i;
-  }
+  test::expect_admissible_and_consistent(free, p);
 }
 
 }  // namespace
