@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   std::string machine = host_name(), cache,
               results_dir = std::string(UNJAM_SOURCE_DIR) + "/bench/results", note;
   bool append = true;
-  std::string cadence = "fixed", order = "forward";  // the engine's defaults
+  std::string cadence = "fixed", order = "backward";  // the engine's defaults
   app.add_option("--disks", disks, "number of disks of the pile");
   app.add_option("--seed", seed, "placement seed of the pile");
   app.add_option("--steps", steps, "tilting steps timed (0.001 deg/step)");
