@@ -157,7 +157,7 @@ def _figure(path, rows):
     for ax, label in zip(axes.flat, FIGURE):
         for row in (r for r in rows if r["quantity"] == label):
             variant = row["setting"]
-            rate = row["rate"] * 2e-4 / row["h"]  # the same angular speed, in °/step at h
+            rate = row["rate"] * conditions.PAPER["h"] / row["h"]  # °/step at the paper's h
             marker = "s" if "h ×" in variant else "^" if "tol ×" in variant else "o"
             value = abs(row["value"]) if "compaction" in label else row["value"]
             ax.errorbar([rate], [value], yerr=[row["spread"]], fmt=marker, capsize=3,
@@ -165,7 +165,7 @@ def _figure(path, rows):
         ax.set_xscale("log")
         if "inertial" in label or "compaction" in label:
             ax.set_yscale("log")
-        ax.set_xlabel("tilt rate [° per 2e-4 s]")
+        ax.set_xlabel(f"tilt rate [° per {conditions.PAPER['h']:g} s]")
         ax.set_title(("|" + label + "|") if "compaction" in label else label, fontsize=9)
     axes.flat[0].legend(fontsize=7)
     fig.tight_layout()
