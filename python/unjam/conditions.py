@@ -2,7 +2,7 @@
 
 `read_conditions(directory)` gathers the conditions of an ensemble from its files: the program
 revision (provenance.json), N, L, μ, the tilt rate, h and the solver tolerance (config.toml of
-its runs), the number of piles (ensemble.json) and the wall time (timing.csv). `flag_rows`
+its runs), the number of piles (ensemble.json) and the wall and CPU time (timing.csv). `flag_rows`
 compares each row of the report with the paper's band and, for a row outside it, names the
 conditions that differ from the paper's and are known to move that quantity.
 
@@ -10,6 +10,7 @@ The paper (Deboeuf et al., PRE 72, 051305, 2005) states most numbers as "≈ x" 
 the band of each quantity (paper.Quantity.band) is our reading of it, written beside it.
 """
 
+import csv
 import json
 import math
 import os
@@ -41,6 +42,7 @@ class Conditions:
     runs: int = 0  # runs listed
     complete: int = 0  # runs complete
     wall_seconds: float = 0.0  # summed over the runs' timing.csv [s]
+    cpu_seconds: float = 0.0  # the same for CPU time; 0 from a program before cpu_seconds [s]
     protocols: list = field(default_factory=list)
 
     def lines(self):
@@ -50,8 +52,6 @@ class Conditions:
                 return "unknown"
             text = fmt.format(value)
             return text if value == PAPER[key] else f"{text} (paper: {fmt.format(PAPER[key])})"
-        s = self.wall_seconds
-        wall = f"{s / 3600:.2f} h" if s >= 3600 else f"{s / 60:.1f} min" if s >= 60 else f"{s:.1f} s"
         return [
             f"ensemble     {self.directory}",
             f"revision     {self.revision} (unjam {self.version})",
@@ -65,8 +65,14 @@ class Conditions:
             f"tol          {vs(self.tol, 'tol', '{:g}')}",
             f"piles        {vs(self.piles, 'piles')}",
             f"runs         {self.complete} of {self.runs} complete",
-            f"wall time    {wall} summed over the runs",
+            f"wall time    {_duration(self.wall_seconds)} summed over the runs",
+            f"CPU time     {_duration(self.cpu_seconds)} summed over the runs"
+            + ("" if self.cpu_seconds else " (not recorded by this program)"),
         ]
+
+
+def _duration(s):
+    return f"{s / 3600:.2f} h" if s >= 3600 else f"{s / 60:.1f} min" if s >= 60 else f"{s:.1f} s"
 
 
 def _toml(path):
@@ -85,20 +91,29 @@ def _json(path):
         return {}
 
 
-def _last_wall_seconds(path):
-    """wall_seconds of the last row of a timing.csv [s]; 0 when absent."""
+def _timing_seconds(path):
+    """(wall, CPU) seconds of a run from its timing.csv, 0 for what it lacks. Each process that
+    ran it (a start, then every resumption) counts its times from 0, so the last row before each
+    drop of wall_seconds closes one process's share; the shares are summed."""
     try:
-        with open(path, "rb") as handle:
-            header = handle.readline().decode().strip().split(",")
-            handle.seek(0, os.SEEK_END)
-            size = handle.tell()
-            handle.seek(max(0, size - 4096))
-            last = handle.read().decode(errors="replace").strip().splitlines()[-1]
-        if "wall_seconds" not in header or last.startswith("step"):
-            return 0.0
-        return float(last.split(",")[header.index("wall_seconds")])
-    except (OSError, ValueError, IndexError):
-        return 0.0
+        with open(path, newline="") as handle:
+            rows = list(csv.reader(handle))
+    except OSError:
+        return 0.0, 0.0
+    header = rows[0] if rows else []
+    columns = [header.index(n) if n in header else None for n in ("wall_seconds", "cpu_seconds")]
+    if columns[0] is None:
+        return 0.0, 0.0
+    totals, last = [0.0, 0.0], [0.0, 0.0]
+    for row in rows[1:]:
+        try:
+            now = [float(row[k]) if k is not None else 0.0 for k in columns]
+        except (ValueError, IndexError):
+            continue  # a row cut short by a kill
+        if now[0] < last[0]:
+            totals = [t + x for t, x in zip(totals, last)]
+        last = now
+    return totals[0] + last[0], totals[1] + last[1]
 
 
 def read_conditions(directory):
@@ -118,7 +133,9 @@ def read_conditions(directory):
         run = os.path.join(directory, e.get("dir", ""))
         if _json(os.path.join(run, "summary.json")).get("status") == "complete":
             c.complete += 1
-        c.wall_seconds += _last_wall_seconds(os.path.join(run, "timing.csv"))
+        wall, cpu = _timing_seconds(os.path.join(run, "timing.csv"))
+        c.wall_seconds += wall
+        c.cpu_seconds += cpu
         if c.revision == "unknown":
             provenance = _json(os.path.join(run, "provenance.json"))
             c.revision = provenance.get("git_revision", "unknown")

@@ -241,6 +241,9 @@ void visit_output_fields(RunConfig& c, V& v) {
           "wall-clock time between checkpoints [min]");
   v.field("progress_seconds", o.progress_seconds, positive,
           "wall-clock time between progress lines [s]");
+  v.field("unconverged_problems", o.unconverged_problems, non_negative,
+          "the contact problems of the first this many unconverged steps, as "
+          "problems/stepNNNNNNNNN.h5 (replayed by bench/hard_problems compare); 0 = none");
   v.field("vtk_lab_frame", o.vtk_lab_frame, any,
           "ParaView files in the lab frame: the pile drawn tilted by theta_g, gravity pointing "
           "down; false = the box frame the simulation uses (box upright, gravity tilted)");

@@ -27,6 +27,7 @@ struct OutputSettings {
   double progress_seconds = 5;          // wall-clock time between two progress lines [s]
   bool vtk_lab_frame = false;           // ParaView files drawn tilted by θ_g (gravity down)
   bool include_deposition = true;       // series.csv: also the rows of the run's own deposition
+  int unconverged_problems = 0;         // contact problems of the first unconverged steps kept
 };
 
 struct RunConfig {

@@ -1,6 +1,7 @@
 #include "run_loop.hpp"
 
 #include <fmt/format.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "contact_slip.hpp"
 #include "interrupt.hpp"
 #include "pile_start.hpp"
+#include "problem_dump.hpp"
 #include "progress.hpp"
 #include "run_events.hpp"
 #include "run_files.hpp"
@@ -22,7 +24,15 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const std::vector<std::string> kTimingColumns{"step",     "wall_seconds", "step_ms",
+// CPU time of the calling thread [s]: the run's own, as the engine is single-threaded and an
+// ensemble of jobs = 1 or a Python loop runs it beside other threads of the same process.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+const std::vector<std::string> kTimingColumns{"step",     "wall_seconds", "cpu_seconds", "step_ms",
                                               "sweep_ms", "sweeps",       "contacts"};
 
 // r_min of the alert distance: the lower bound d_min / 2 of a deposited pile's radii, the
@@ -72,6 +82,7 @@ RunLoop::RunLoop(RunConfig config, RunPaths paths, RunOptions options,
 
 void RunLoop::start() {
   wall_start_ = wall_seconds();
+  cpu_start_ = cpu_seconds();
   if (has_checkpoint(paths_.checkpoints()))
     resume_from_checkpoint();
   else
@@ -181,8 +192,8 @@ void RunLoop::write_timing(const StepStats* st) {
   double step_s = 0;
   for (double s : st->stage_seconds) step_s += s;
   timing_->write_row(std::vector<double>{
-      static_cast<double>(world_.step), wall_seconds() - wall_start_, 1e3 * step_s,
-      1e3 * st->solve.sweep_seconds, static_cast<double>(st->solve.sweeps),
+      static_cast<double>(world_.step), wall_seconds() - wall_start_, cpu_seconds() - cpu_start_,
+      1e3 * step_s, 1e3 * st->solve.sweep_seconds, static_cast<double>(st->solve.sweeps),
       static_cast<double>(st->contacts)});
 }
 
@@ -217,14 +228,27 @@ void RunLoop::write_checkpoint() {
 
 // The first ten unconverged steps are logged one by one, then every hundredth, so a run that
 // fails to converge near its avalanche does not fill its log.
-void RunLoop::log_unconverged(const StepStats& st) {
+// The norms are LMGC90's, divided by tol (convergence.hpp): which of them missed its bound.
+void RunLoop::log_unconverged(const StepStats& st, bool captured) {
   const std::int64_t n = ++state_.unconverged_steps;
+  std::string problem;
+  if (captured && stepper_.captured_problem()) {
+    const std::filesystem::path file =
+        paths_.problems() / fmt::format("step{:09d}.h5", world_.step);
+    std::filesystem::create_directories(file.parent_path());
+    write_contact_problem(file, *stepper_.captured_problem());
+    problem = "; its contact problem: " + file.lexically_relative(paths_.dir).string();
+  }
   if (n > 10 && n % 100 != 0) return;
-  log_->warn("step {}: solver not converged after {} sweeps (QuadDV {:.3g}){}", world_.step,
-             st.solve.sweeps, st.solve.norms.quad_dv,
-             n == 10  ? "; from now on every 100th is logged"
-             : n > 10 ? fmt::format(" ({} unconverged steps so far)", n)
-                      : "");
+  const ConvergenceNorms& q = st.solve.norms;
+  log_->warn(
+      "step {}: solver not converged after {} sweeps (norms / tol: QuadDV {:.3g}, QuadDVR {:.3g}, "
+      "MeanDVoR {:.3g}, MaxmDV {:.3g}, MaxmDVR {:.3g}){}{}",
+      world_.step, st.solve.sweeps, q.quad_dv, q.quad_dvr, q.mean_dvor, q.maxm_dv, q.maxm_dvr,
+      problem,
+      n == 10  ? "; from now on every 100th is logged"
+      : n > 10 ? fmt::format(" ({} unconverged steps so far)", n)
+               : "");
 }
 
 std::int64_t RunLoop::expected_steps() const {
@@ -262,11 +286,13 @@ RunOutcome RunLoop::run() {
     take_reference_if_due();
     step_.law = segment_law(protocol_.segments()[protocol_.state().segment], law_);
     const ProtocolMarks prepared = protocol_marks(protocol_.state());
+    const bool capture = state_.unconverged_steps < config_.output.unconverged_problems;
+    if (capture) stepper_.capture_next_problem();
     const StepStats st = stepper_.step(world_, step_);
     protocol_.after_step(world_);
     events.after_step(prepared, protocol_, world_);
     state_.max_overlap = std::max(state_.max_overlap, st.max_overlap);
-    if (!st.solve.converged) log_unconverged(st);
+    if (!st.solve.converged) log_unconverged(st, capture);
     // A left-out deposition still gives its last row: the settled pile, the protocol's start.
     const bool settled = leaves_out_row() &&
                          protocol_.state().segment == deposition_segments_ - 1 &&
@@ -301,8 +327,11 @@ void RunLoop::finish(RunOutcome& outcome) {
   write_snapshot(fmt::format("step{:09d}", world_.step));
   if (config_.pile_file.empty()) write_pile(paths_, world_, config_.h);
   write_summary(paths_, config_, world_, protocol_.state(), state_, "complete");
-  log_->info("complete: {} steps, {} unconverged, max overlap {:.3g} d", world_.step,
-             state_.unconverged_steps, state_.max_overlap / world_.disks.mean_diameter());
+  log_->info(
+      "complete: {} steps, {} unconverged, max overlap {:.3g} d; this process {:.1f} s wall, "
+      "{:.1f} s CPU",
+      world_.step, state_.unconverged_steps, state_.max_overlap / world_.disks.mean_diameter(),
+      wall_seconds() - wall_start_, cpu_seconds() - cpu_start_);
   outcome.status = RunStatus::complete;
 }
 

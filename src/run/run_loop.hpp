@@ -41,7 +41,7 @@ class RunLoop {
   void write_snapshot(const std::string& stem);
   void write_checkpoint();
   void finish(RunOutcome& outcome);
-  void log_unconverged(const StepStats& st);
+  void log_unconverged(const StepStats& st, bool captured);
   std::int64_t expected_steps() const;
 
   RunConfig config_;
@@ -56,6 +56,7 @@ class RunLoop {
   RunState state_;
   std::optional<SeriesWriter> series_, timing_;
   double wall_start_ = 0;            // steady clock [s] at start, for timing.csv
+  double cpu_start_ = 0;             // the thread's CPU time [s] at start, for timing.csv
   std::int64_t last_row_step_ = -1;  // the step of the last row of series.csv written here
   int deposition_segments_;          // the settle segments of the run's own deposition: 0, 1, 2
 };

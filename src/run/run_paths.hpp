@@ -22,6 +22,8 @@ struct RunPaths {
   std::filesystem::path theta_collection() const { return dir / "snapshots_theta.pvd"; }
   std::filesystem::path pictures() const { return dir / "pictures"; }
   std::filesystem::path checkpoints() const { return dir / "checkpoint"; }
+  // Contact problems of unconverged steps (output.unconverged_problems).
+  std::filesystem::path problems() const { return dir / "problems"; }
 };
 
 }  // namespace unjam

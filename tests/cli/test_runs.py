@@ -8,7 +8,7 @@ import unittest
 import h5py
 import numpy as np
 
-from unjam_cli import SMALL, read_series, tiny_pile, unjam, write_config
+from unjam_cli import SMALL, output_files, read_series, tiny_pile, unjam, write_config
 
 
 def summary(run_dir):
@@ -133,6 +133,41 @@ class OnsetRule(unittest.TestCase):
         self.assertTrue(math.isfinite(s["theta_a"]), s)
         self.assertEqual(s["onset_rule"], "displacement")
         self.assertTrue(0 <= s["onset_ek"] < 1e9, s)
+
+
+class UnconvergedProblems(unittest.TestCase):
+    def test_first_unconverged_steps_keep_their_problem_and_change_no_result(self):
+        # Two sweeps at tol 1e-12 converge no step (the warm-started steps of this pile need
+        # tens of sweeps at 1e-4), so steps 1, 2, 3 are the first three unconverged ones. Keeping their
+        # problems must not change a bit of any result: the copy is taken before the solve.
+        _, pile = tiny_pile(1)
+        subs = [("[measure]\n", "[solver]\ncheck_every = 1\nmax_sweeps = 2\ntol = 1e-12\n[measure]\n"),
+                ("cycles = 2", "cycles = 1")]
+        with tempfile.TemporaryDirectory() as tmp:
+            plain = write_config(tmp, pile, subs, name="plain.toml")
+            kept = write_config(tmp, pile, subs + [("[output]\n",
+                                                    "[output]\nunconverged_problems = 3\n")],
+                                name="kept.toml")
+            unjam("run", plain, "-o", f"{tmp}/plain", "-q")
+            unjam("run", kept, "-o", f"{tmp}/kept", "-q")
+            files = output_files(f"{tmp}/kept")
+            problems = sorted(k for k in files if k.startswith("problems/"))
+            self.assertEqual(problems, [f"problems/step{k:09d}.h5" for k in (1, 2, 3)])
+            plain_files = output_files(f"{tmp}/plain")
+            differ = sorted(k for k in set(files) | set(plain_files)
+                            if files.get(k) != plain_files.get(k))
+            # The configurations differ in that key, and so does the marker that records the
+            # configuration's hash; every result is the same.
+            self.assertEqual(differ, sorted([".unjam-dir", "config.toml"] + problems))
+            with h5py.File(pathlib.Path(tmp) / "kept" / problems[0]) as f:
+                self.assertEqual(f.attrs["format"], b"unjam-contact-problem"
+                                 if isinstance(f.attrs["format"], bytes) else
+                                 "unjam-contact-problem")
+                self.assertEqual(len(f["bodies/vx"]), 80 + 3)  # the disks and the three walls
+            log = (pathlib.Path(tmp) / "kept" / "log.txt").read_text()
+        self.assertIn("step 1: solver not converged after 2 sweeps (norms / tol: QuadDV ", log)
+        self.assertIn("MaxmDVR ", log)
+        self.assertIn("; its contact problem: problems/step000000001.h5", log)
 
 
 class CycleSchedule(unittest.TestCase):

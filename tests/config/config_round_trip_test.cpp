@@ -83,6 +83,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(a.measure.window_margin, b.measure.window_margin);
   EXPECT_EQ(a.output.sample_every, b.output.sample_every);
   EXPECT_EQ(a.output.include_deposition, b.output.include_deposition);
+  EXPECT_EQ(a.output.unconverged_problems, b.output.unconverged_problems);
   EXPECT_EQ(a.output.snapshot_angles, b.output.snapshot_angles);
   EXPECT_EQ(a.output.snapshot_every, b.output.snapshot_every);
   EXPECT_EQ(a.output.pictures, b.output.pictures);
@@ -109,8 +110,8 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
   // 2 top-level + pile 11 + contact 5 + time 2 + solver 13 + protocol 8 + detector 7 + measure 6
-  // + output 8 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 62);
+  // + output 9 keys (segments are shown commented out).
+  EXPECT_EQ(keys, 63);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
@@ -219,6 +220,7 @@ RunConfig awkward_config() {
   c.measure = {0.07999999999999999, CorrelationMethod::clusters, 2.5, 0.75, 3.25, 0.0};
   c.output = {1, {-89.99999999999999, 0.0, 1e-7, 45.5}, 1000, false, 0.5, 1e300};
   c.output.include_deposition = false;
+  c.output.unconverged_problems = 2147483647;
   return c;
 }
 

@@ -87,6 +87,22 @@ class Conditions(unittest.TestCase):
         self.c.wall_seconds = 90.0
         self.assertIn("wall time    1.5 min", "\n".join(self.c.lines()))
 
+    def test_times_are_summed_over_the_processes_of_a_resumed_run(self):
+        # The first process of a run wrote rows up to 15 s of wall time (12.5 s of CPU) and was
+        # killed; its resumption counts from 0 again and wrote rows up to 30 s (25 s), the last
+        # row cut short: the run took 15 + 30 s of wall time and 12.5 + 25 s of CPU.
+        path = os.path.join(self.tmp.name, "resumed.csv")
+        with open(path, "w") as f:
+            f.write("step,wall_seconds,cpu_seconds,step_ms\n10,4,3,1\n20,12,10,1\n"
+                    "30,15,12.5,1\n30,5,4,1\n40,30,25,1\n50,3")
+        wall, cpu = conditions._timing_seconds(path)
+        self.assertEqual((wall, cpu), (15.0 + 30.0, 12.5 + 25.0))
+        self.assertEqual(self.c.cpu_seconds, 0.0)  # timing.csv without the column
+        self.assertIn("CPU time     0.0 s summed over the runs (not recorded by this program)",
+                      "\n".join(self.c.lines()))
+        self.c.cpu_seconds = 7200.0
+        self.assertIn("CPU time     2.00 h summed over the runs\n", "\n".join(self.c.lines()) + "\n")
+
     def test_flags_with_the_known_reason(self):
         rows = [row("avalanche angle θ_a", 25.0, 1.0),  # 24 > 22.5: outside
                 row("repose angle θ_r", 17.0, 0.6),  # 16.4 <= 16.5: touches the band
