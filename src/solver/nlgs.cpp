@@ -587,10 +587,34 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
 
 namespace {
 
+// The sweeps the Anderson mixing may take before plain sweeps take over (solve_contacts). The
+// mixing can cycle where plain sweeps converge: the two unconverged steps of the quick
+// reproduction's tilt of pile 1 (1000 disks, steps 24 410–24 411, /work/runs/cap) stay at the same
+// best point through 98 000 mixed sweeps (MaxmDVR 21 and 30 against 16.666), while plain backward
+// sweeps converge in 3370 from the warm start and in 1110–2560 from the mixing's best point after
+// 2000–6000 sweeps. The 18 steps the mixing was chosen on converge within 1742 mixed sweeps
+// (bench/README.md), so with 2000 they keep their bits.
+constexpr int kMixingSweeps = 2000;
+
+// Folds the stats of a later phase of one solve into stats: its sweeps and checks add, its end
+// is the solve's.
+void append_phase(const SolveStats& later, SolveStats& stats) {
+  stats.sweeps += later.sweeps;
+  stats.checks += later.checks;
+  stats.sweep_seconds += later.sweep_seconds;
+  stats.check_seconds += later.check_seconds;
+  stats.converged = later.converged;
+  stats.norms = later.norms;
+  stats.open = later.open;
+  stats.stick = later.stick;
+  stats.slide = later.slide;
+}
+
 // The Anderson mixing after the sweeps (SolverSettings::anderson_after), its counts into stats.
 void anderson_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
                        const SolverSettings& s, SolveStats& stats) {
-  const AndersonStats a = solve_anderson(p, free, s, s.max_sweeps - stats.sweeps);
+  const AndersonStats a =
+      solve_anderson(p, free, s, std::min(kMixingSweeps, s.max_sweeps - stats.sweeps));
   stats.sweeps += a.sweeps;
   stats.anderson_sweeps = a.sweeps;
   stats.converged = a.converged;
@@ -600,6 +624,19 @@ void anderson_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
   stats.open = counts[0];
   stats.stick = counts[1];
   stats.slide = counts[2];
+}
+
+// After the mixing's budget: plain sweeps (the settings' order, ω and check) from the mixing's
+// best point, warm-started from its impulses (the bodies back to v_free, which the plain method
+// leaves in the workspace as it is), up to max_sweeps in all.
+void plain_finish(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
+                  SolverWorkspace& ws, SolveStats& stats) {
+  SolverSettings plain = s;
+  plain.method = SolverMethod::nlgs;
+  plain.anderson_after = 0;
+  plain.max_sweeps = s.max_sweeps - stats.sweeps;
+  p.bodies = ws.free_velocities;
+  append_phase(solve_nlgs(p, plain, n_disks, ws), stats);
 }
 
 }  // namespace
@@ -630,6 +667,8 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
   }
   SolveStats stats = solve_nlgs(p, sweeps, n_disks, ws);
   if (anderson && !stats.converged) anderson_fallback(p, ws.free_velocities, s, stats);
+  if (anderson && !stats.converged && stats.sweeps < s.max_sweeps)
+    plain_finish(p, s, n_disks, ws, stats);
   if (!stats.converged && s.strict)
     throw SolverNotConverged("NLGS did not converge in " + std::to_string(stats.sweeps) +
                              " sweeps (QuadDV " + std::to_string(stats.norms.quad_dv) + ")");
