@@ -589,11 +589,12 @@ namespace {
 
 // The sweeps the Anderson mixing may take before plain sweeps take over (solve_contacts). The
 // mixing can cycle where plain sweeps converge: the two unconverged steps of the quick
-// reproduction's tilt of pile 1 (1000 disks, steps 24 410–24 411, /work/runs/cap) stay at the same
-// best point through 98 000 mixed sweeps (MaxmDVR 21 and 30 against 16.666), while plain backward
-// sweeps converge in 3370 from the warm start and in 1110–2560 from the mixing's best point after
-// 2000–6000 sweeps. The 18 steps the mixing was chosen on converge within 1742 mixed sweeps
-// (bench/README.md), so with 2000 they keep their bits.
+// reproduction's tilt of pile 1 (1000 disks, steps 24 410–24 411; the first is
+// tests/solver/data/tilt_mixing_stall_step.h5) stay at the same best point through 98 000 mixed
+// sweeps (MaxmDVR 21 and 30 against 16.666), while plain backward sweeps converge in 3400–4000
+// from the warm start and in 1110–2560 from the mixing's best point after 2000–6000 sweeps. The 18
+// steps the mixing was chosen on converge within 1742 mixed sweeps (bench/README.md), so with 2000
+// they keep their bits.
 constexpr int kMixingSweeps = 2000;
 
 // Folds the stats of a later phase of one solve into stats: its sweeps and checks add, its end

@@ -35,8 +35,8 @@ target_link_libraries(solver_determinism_O0 PRIVATE GTest::gtest_main)
 gtest_discover_tests(solver_determinism_O0 DISCOVERY_TIMEOUT 60 TEST_SUFFIX .O0
                      PROPERTIES LABELS "solver;O0")
 
-# A contact problem captured from a quick-preset tilt (tests/solver/data), read through the
-# problem dump of the io layer, and the Anderson mixing on it and on a column.
+# Contact problems captured from quick-preset tilts (tests/solver/data), read through the
+# problem dump of the io layer, and the Anderson mixing on them and on a column.
 unjam_add_test(solver_captured_test
   SOURCES captured_step_test.cpp anderson_test.cpp
   LIBS unjam_solver unjam_hdf5 LABELS solver)

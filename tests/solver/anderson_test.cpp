@@ -111,6 +111,32 @@ TEST(Anderson, AStepConvergedBeforeItIsUnchanged) {
   }
 }
 
+// A step of the quick reproduction's tilt of pile 1 (step 24 410, tilt_mixing_stall_step.h5):
+// the mixing does not converge it (an earlier build, without the cap, kept the same best point
+// through 98 000 mixed sweeps), plain sweeps from the warm start do (measured: 3980). So the
+// mixing stops after its 2000 sweeps and plain sweeps finish from its best point (measured: 2390
+// more). Without that finish, max_sweeps = anderson_after + 2000 ends unconverged.
+TEST(Anderson, PlainSweepsFinishWhereTheMixingStalls) {
+  const ContactProblem free = test::captured_step("tilt_mixing_stall_step.h5");
+  SolverSettings s;
+  const int mixing = 2000;  // nlgs.cpp, kMixingSweeps
+  s.max_sweeps = s.anderson_after + mixing;
+  ContactProblem alone = free;
+  const SolveStats sa = solve_contacts(alone, s);
+  ASSERT_FALSE(sa.converged);
+  EXPECT_EQ(sa.anderson_sweeps, mixing);
+  s.max_sweeps = SolverSettings{}.max_sweeps;
+  ContactProblem p = free;
+  const SolveStats st = solve_contacts(p, s);
+  ASSERT_TRUE(st.converged);
+  EXPECT_EQ(st.anderson_sweeps, mixing);
+  EXPECT_GT(st.sweeps, s.anderson_after + mixing);
+  const ConvergenceNorms ref = convergence_norms(p, s.tol);
+  EXPECT_TRUE(is_converged(ref, ConvergenceNorm::qm16))
+      << "QuadDV " << ref.quad_dv << " MaxmDV " << ref.maxm_dv;
+  test::expect_admissible_and_consistent(free, p);
+}
+
 // The law on what the mixing returns: a sweep's output, so R_n ≥ 0 and |R_t| ≤ μ R_n (up to
 // 1e-12 relative: the restart's under-relaxed updates are convex combinations of admissible
 // impulses); the velocities are v_free + M⁻¹ H R (1e-12 of the largest: the sweep updates them

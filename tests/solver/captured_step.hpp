@@ -1,7 +1,8 @@
-// The contact problem captured from a 1000-disk tilt (tests/solver/data/tilt_fallback_step.h5,
-// a step the momentum alone does not converge), and the check that a solve's returned impulses
-// are admissible and its velocities consistent with them: the solver tests of the fallback and
-// of the Anderson mixing share both.
+// Contact problems captured from 1000-disk tilts (tests/solver/data): tilt_fallback_step.h5, a
+// step the momentum alone does not converge; tilt_mixing_stall_step.h5, one the Anderson mixing
+// does not converge either. And the check that a solve's returned impulses are admissible and its
+// velocities consistent with them: the solver tests of the fallback and of the Anderson mixing
+// share both.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -17,9 +18,8 @@
 
 namespace unjam::test {
 
-inline ContactProblem captured_step() {
-  return read_contact_problem(std::filesystem::path(UNJAM_SOLVER_TEST_DATA) /
-                              "tilt_fallback_step.h5");
+inline ContactProblem captured_step(const char* file = "tilt_fallback_step.h5") {
+  return read_contact_problem(std::filesystem::path(UNJAM_SOLVER_TEST_DATA) / file);
 }
 
 // R_n ≥ 0 and |R_t| ≤ μ R_n up to 1e-12 relative (an under-relaxed update ω R_local + (1 − ω) R
