@@ -587,14 +587,13 @@ ConvergenceNorms convergence_norms(const ContactProblem& p, double tol) {
 
 namespace {
 
-// The sweeps the Anderson mixing may take before plain sweeps take over (solve_contacts). The
-// mixing can cycle where plain sweeps converge: the two unconverged steps of the quick
-// reproduction's tilt of pile 1 (1000 disks, steps 24 410–24 411; the first is
+// The sweeps the Anderson mixing may take before plain sweeps take over (solve_contacts,
+// plain_finish). The mixing can stall where plain sweeps converge: the two unconverged steps of
+// the quick reproduction's tilt of pile 1 (1000 disks, steps 24 410–24 411; the first is
 // tests/solver/data/tilt_mixing_stall_step.h5) stay at the same best point through 98 000 mixed
-// sweeps (MaxmDVR 21 and 30 against 16.666), while plain backward sweeps converge in 3400–4000
-// from the warm start and in 1110–2560 from the mixing's best point after 2000–6000 sweeps. The 18
-// steps the mixing was chosen on converge within 1742 mixed sweeps (bench/README.md), so with 2000
-// they keep their bits.
+// sweeps (MaxmDVR 21 and 30 against 16.666), while the plain sweeps converge in 2730–4880. The
+// 18 steps the mixing was chosen on converge within 1742 mixed sweeps (bench/README.md), so with
+// 2000 they keep their bits.
 constexpr int kMixingSweeps = 2000;
 
 // Folds the stats of a later phase of one solve into stats: its sweeps and checks add, its end
@@ -627,15 +626,32 @@ void anderson_fallback(ContactProblem& p, const std::vector<BodyVelocity>& free,
   stats.slide = counts[2];
 }
 
-// After the mixing's budget: plain sweeps (the settings' order, ω and check) from the mixing's
-// best point, warm-started from its impulses (the bodies back to v_free, which the plain method
-// leaves in the workspace as it is), up to max_sweeps in all.
+// The impulses the step starts from (its warm start), kept for plain_finish.
+void save_warm_start(const ContactProblem& p, SolverWorkspace& ws) {
+  ws.warm_start.resize(2 * p.contacts.size());
+  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+    ws.warm_start[2 * k] = p.contacts[k].rn;
+    ws.warm_start[2 * k + 1] = p.contacts[k].rt;
+  }
+}
+
+// After the mixing's budget: the reference's sweeps again from the step's warm start, under-relaxed
+// as the momentum's fallback (kFallbackRelaxation), up to max_sweeps in all (the bodies back to
+// v_free, which the plain method leaves in the workspace as it is). Measured on the three steps
+// of the quick reproduction that the mixing left unconverged (bench/README.md): from the warm
+// start at ω = 0.8 all three converge (3320–5250 sweeps); from the mixing's best point at ω = 1 or
+// 0.8, the large cycle's step 99 792 of pile 2 does not in 6000.
 void plain_finish(ContactProblem& p, const SolverSettings& s, std::int32_t n_disks,
                   SolverWorkspace& ws, SolveStats& stats) {
   SolverSettings plain = s;
   plain.method = SolverMethod::nlgs;
   plain.anderson_after = 0;
+  plain.relaxation = kFallbackRelaxation * s.relaxation;
   plain.max_sweeps = s.max_sweeps - stats.sweeps;
+  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+    p.contacts[k].rn = ws.warm_start[2 * k];
+    p.contacts[k].rt = ws.warm_start[2 * k + 1];
+  }
   p.bodies = ws.free_velocities;
   append_phase(solve_nlgs(p, plain, n_disks, ws), stats);
 }
@@ -665,6 +681,7 @@ SolveStats solve_contacts(ContactProblem& p, const SolverSettings& s, SolverWork
     sweeps.max_sweeps = s.anderson_after;
     if (s.method != SolverMethod::accelerated)
       ws.free_velocities.assign(p.bodies.begin(), p.bodies.end());
+    save_warm_start(p, ws);
   }
   SolveStats stats = solve_nlgs(p, sweeps, n_disks, ws);
   if (anderson && !stats.converged) anderson_fallback(p, ws.free_velocities, s, stats);

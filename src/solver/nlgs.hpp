@@ -116,6 +116,7 @@ struct SolverWorkspace {
   // of the best iterate.
   std::vector<BodyVelocity> free_velocities, momentum_bodies;
   std::vector<double> momentum_impulses, momentum_start;
+  std::vector<double> warm_start;  // anderson_after: R_n, R_t of each contact as the step began
 };
 
 class SolverNotConverged : public std::runtime_error {

@@ -113,9 +113,11 @@ TEST(Anderson, AStepConvergedBeforeItIsUnchanged) {
 
 // A step of the quick reproduction's tilt of pile 1 (step 24 410, tilt_mixing_stall_step.h5):
 // the mixing does not converge it (an earlier build, without the cap, kept the same best point
-// through 98 000 mixed sweeps), plain sweeps from the warm start do (measured: 3980). So the
-// mixing stops after its 2000 sweeps and plain sweeps finish from its best point (measured: 2390
-// more). Without that finish, max_sweeps = anderson_after + 2000 ends unconverged.
+// through 98 000 mixed sweeps), the reference's plain sweeps from the warm start do (measured:
+// 3980 at ω = 1, 4880 at ω = 0.8). So the mixing stops after its 2000 sweeps, and the plain
+// sweeps at ω = 0.8 start again from the warm start: the solve then ends as that plain solve
+// alone, bit for bit, 4000 sweeps later. Without the finish, max_sweeps = anderson_after + 2000
+// ends unconverged.
 TEST(Anderson, PlainSweepsFinishWhereTheMixingStalls) {
   const ContactProblem free = test::captured_step("tilt_mixing_stall_step.h5");
   SolverSettings s;
@@ -130,7 +132,18 @@ TEST(Anderson, PlainSweepsFinishWhereTheMixingStalls) {
   const SolveStats st = solve_contacts(p, s);
   ASSERT_TRUE(st.converged);
   EXPECT_EQ(st.anderson_sweeps, mixing);
-  EXPECT_GT(st.sweeps, s.anderson_after + mixing);
+  SolverSettings damped;  // the finish's sweeps alone (nlgs.cpp, kFallbackRelaxation)
+  damped.method = SolverMethod::nlgs;
+  damped.anderson_after = 0;
+  damped.relaxation = 0.8;
+  ContactProblem q = free;
+  const SolveStats sq = solve_contacts(q, damped);
+  ASSERT_TRUE(sq.converged);
+  EXPECT_EQ(st.sweeps, s.anderson_after + mixing + sq.sweeps);
+  for (std::size_t k = 0; k < p.contacts.size(); ++k) {
+    ASSERT_EQ(p.contacts[k].rn, q.contacts[k].rn) << k;
+    ASSERT_EQ(p.contacts[k].rt, q.contacts[k].rt) << k;
+  }
   const ConvergenceNorms ref = convergence_norms(p, s.tol);
   EXPECT_TRUE(is_converged(ref, ConvergenceNorm::qm16))
       << "QuadDV " << ref.quad_dv << " MaxmDV " << ref.maxm_dv;
