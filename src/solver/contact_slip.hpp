@@ -12,17 +12,35 @@
 // they were.
 #pragma once
 
+#include <cmath>
+
+#include "local_update.hpp"
 #include "world.hpp"
 
 namespace unjam {
 
-// |u_t| h of contact c of `world` [m], u_t from the disks' current velocities (those of the end of
-// the step that made c) in c's frame; a wall does not move.
-double step_slip(const World& world, const Contact& c, double h);
+// Body k's velocity: disk k, or a wall (immovable, zero velocity) for k ≥ N.
+inline BodyVelocity body_velocity(const Disks& d, std::int32_t k) {
+  if (static_cast<std::size_t>(k) >= d.size()) return BodyVelocity{};
+  return {d.vx[k], d.vy[k], d.w[k], d.inv_m[k]};
+}
 
-// Adds each contact's step_slip to its slip_total, and to its slip when it is critical; called
-// by MoreauJean::step once the step's velocities and contacts are in `world`.
-void accumulate_slip(World& world, double h);
+// |u_t| h of contact c of `world` [m], u_t from the disks' current velocities (those of the end of
+// the step that made c) in c's frame; a wall does not move. Inline, as add_step_slip: the step
+// calls it for every contact.
+inline double step_slip(const World& w, const Contact& c, double h) {
+  const LocalVelocity u =
+      local_velocity(c, body_velocity(w.disks, c.a), body_velocity(w.disks, c.b));
+  return std::abs(u.ut) * h;
+}
+
+// Adds c's step_slip to its slip_total, and to its slip when it is critical; MoreauJean::step
+// calls it for each contact once the step's velocities and contacts are in `world`.
+inline void add_step_slip(const World& w, Contact& c, double h) {
+  const double s = step_slip(w, c, h);
+  c.slip_total += s;
+  if (is_critical(c)) c.slip += s;
+}
 
 // Sets every contact's slip and slip_total to 0: the sums count from here (a protocol's start).
 void reset_slip(World& world);

@@ -11,7 +11,29 @@
 namespace unjam {
 namespace {
 using Clock = std::chrono::steady_clock;
+
+// The overlap (−gap) of contact c at the current configuration of `w` if it is deeper than
+// `worst`, else worst: one term of max_overlap.
+double deeper_overlap(const World& w, const Contact& c, double worst) {
+  const Disks& d = w.disks;
+  const auto n = static_cast<std::int32_t>(d.size());
+  double gap;
+  if (c.a < n) {
+    // The distance as detection computes it (√(dx² + dy²), not hypot: the same rounding as
+    // the gaps the solver sees). Its square root is taken only if the pair can beat the
+    // worst so far: overlap > worst needs dist < r_a + r_b − worst (with a margin of 1e-12
+    // relative, far above rounding, so no candidate is skipped wrongly).
+    const double dx = d.x[c.b] - d.x[c.a], dy = d.y[c.b] - d.y[c.a];
+    const double dist2 = dx * dx + dy * dy, reach = d.r[c.a] + d.r[c.b] - worst;
+    if (dist2 > reach * reach * (1.0 + 1e-12)) return worst;
+    gap = std::sqrt(dist2) - d.r[c.a] - d.r[c.b];
+  } else {
+    gap = w.box.distance(static_cast<Wall>(c.a - n), d.centre(c.b)) - d.r[c.b];
+  }
+  return std::max(worst, -gap);
 }
+
+}  // namespace
 
 // Detection at q_m must catch every pair that can touch before the next detection, at
 // q_m' = q_{i+1} + (1 − θ) h v_{i+1} = q_m + h v_{i+1}: a pair first seen overlapping stays
@@ -93,32 +115,21 @@ StepStats MoreauJean::step(World& w, const StepSettings& s) {
   lap(Stage::solve);
   integrate(w, s);
   w.contacts.swap(problem_.contacts);
-  accumulate_slip(w, s.h);
-  stats.max_overlap = max_overlap(w);
+  // One pass over the contacts for their slip and the largest overlap: the list is larger than
+  // the cache, and a second pass would read it again from memory.
+  double worst = 0.0;
+  for (Contact& c : w.contacts) {
+    add_step_slip(w, c, s.h);
+    worst = deeper_overlap(w, c, worst);
+  }
+  stats.max_overlap = worst;
   lap(Stage::integrate);
   return stats;
 }
 
 double max_overlap(const World& w) {
-  const Disks& d = w.disks;
-  const auto n = static_cast<std::int32_t>(d.size());
   double worst = 0.0;
-  for (const Contact& c : w.contacts) {
-    double gap;
-    if (c.a < n) {
-      // The distance as detection computes it (√(dx² + dy²), not hypot: the same rounding as
-      // the gaps the solver sees). Its square root is taken only if the pair can beat the
-      // worst so far: overlap > worst needs dist < r_a + r_b − worst (with a margin of 1e-12
-      // relative, far above rounding, so no candidate is skipped wrongly).
-      const double dx = d.x[c.b] - d.x[c.a], dy = d.y[c.b] - d.y[c.a];
-      const double dist2 = dx * dx + dy * dy, reach = d.r[c.a] + d.r[c.b] - worst;
-      if (dist2 > reach * reach * (1.0 + 1e-12)) continue;
-      gap = std::sqrt(dist2) - d.r[c.a] - d.r[c.b];
-    } else {
-      gap = w.box.distance(static_cast<Wall>(c.a - n), d.centre(c.b)) - d.r[c.b];
-    }
-    worst = std::max(worst, -gap);
-  }
+  for (const Contact& c : w.contacts) worst = deeper_overlap(w, c, worst);
   return worst;
 }
 

@@ -26,7 +26,8 @@ class Conventions(unittest.TestCase):
     def test_version_names_the_projects_version(self):
         version = re.search(r"project\(unjam VERSION (\S+)",
                             (ROOT / "CMakeLists.txt").read_text()).group(1)
-        self.assertRegex(unjam("--version").stdout, rf"^unjam {re.escape(version)} \(git \w+\)")
+        self.assertRegex(unjam("--version").stdout,
+                         rf"^unjam {re.escape(version)} \(git \w+(-dirty)?\)")
 
     def test_unknown_subcommand_is_named_with_the_nearest(self):
         p = unjam("inspct", "x", check=False)

@@ -70,7 +70,9 @@ class TerminalStatusLine(unittest.TestCase):
         import fcntl, pty, struct, subprocess, termios
         _, pile = tiny_pile(1)
         with tempfile.TemporaryDirectory() as tmp:
-            config = write_config(tmp, pile)
+            # The status line is redrawn every 0.5 s: the tiny cycles at 0.01°/step end in
+            # about 0.6 s and may show none; at 0.002°/step they take about 2.5 s here.
+            config = write_config(tmp, pile, [("rate = 0.01", "rate = 0.002")])
             master, slave = pty.openpty()
             fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 50, 0, 0))
             proc = subprocess.Popen([UNJAM, "run", config, "-o", f"{tmp}/r"], stdin=slave,
