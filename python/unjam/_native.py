@@ -7,7 +7,6 @@ repository's build/python/ (the README's build), then this package's own directo
 `cmake --install` puts it). Rejected: copying the .so into python/unjam/
 (a stale module from another build would be imported silently).
 """
-import glob
 import importlib.machinery
 import importlib.util
 import os
