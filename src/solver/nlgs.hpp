@@ -63,7 +63,8 @@ struct SolverSettings {
   int accelerate_sweeps = 1000;  // accelerated: momentum sweeps before plain sweeps take over
   // Sweeps after which a solve still not converged goes on with Anderson-accelerated sweeps
   // (anderson.hpp) from where the sweeps stopped, for at most 2000 sweeps, then with plain sweeps
-  // from the mixing's best point, up to max_sweeps in all (0 = never; nlgs.cpp, plain_finish). The
+  // at ω = 0.8 from the step's warm start, up to max_sweeps in all (0 = never; nlgs.cpp,
+  // plain_finish). The
   // default 2000 leaves 990 sweeps to the momentum's fallback first: on the 18 steps of 8 quick
   // tilts that reached the 10 000-sweep cap all 18 converge (the fallback alone: 10), the 61
   // steps the fallback converges cost the same (1040 sweeps against 1048); whole tilts of 8
