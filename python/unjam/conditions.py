@@ -4,7 +4,8 @@
 revision (provenance.json), N, L, μ, the tilt rate, h and the solver tolerance (config.toml of
 its runs), the number of piles (ensemble.json) and the wall and CPU time (timing.csv). `flag_rows`
 compares each row of the report with the paper's band and, for a row outside it, names the
-conditions that differ from the paper's and are known to move that quantity.
+conditions that differ from the paper's and are known to move that quantity, then what issue 9's
+studies measured about that difference at the paper's own conditions (MEASURED).
 
 The paper (Deboeuf et al., PRE 72, 051305, 2005) states most numbers as "≈ x" with no spread;
 the band of each quantity (paper.Quantity.band) is our reading of it, written beside it.
@@ -189,6 +190,50 @@ def known_reasons(label, conditions):
     return reasons
 
 
+# Differences measured at the paper's own conditions by issue 9's studies, whatever the
+# conditions of the ensemble: (words of the quantities, what the measurement found). The
+# numbers are those of the studies named, at 4000 disks and 0.001°/step.
+MEASURED = [
+    (("initial solid fraction C", "initial coordination number Z"),
+     "measured (docs/deposition.md): the preparation; neither the fall friction nor the "
+     "column's solid fraction reaches the paper's C and Z together (at 4000 disks a fall at "
+     "μ = 0.2 gives Z = 3.50 but C = 0.820), and counting every pair closer than 1e-3 d̄ gives "
+     "Z = 3.39 in our default piles: the paper does not say how it counts Z"),
+    (("a in σ_T/σ_N",),
+     "measured (docs/results/window): the boundary layers; in an interior window a rises with "
+     "the margin, 0.55 for the whole pile, 0.64 at 5 d̄, 0.72 ± 0.04 at 12–15 d̄, and the side "
+     "walls carry half of the downhill load at 10°; the rest of the gap to 0.8 is not explained"),
+    (("solid fraction C after the cycles",),
+     "measured (docs/deposition.md, docs/results/paper/README.md): C here is the interior "
+     "window's, which starts at 0.806 in our piles (the paper's pile: 0.785) and rises over the "
+     "cycles by the densification −ε_V of the same run, within 0.004 per pile"),
+    (("compaction rate dε_V/dt",),
+     "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
+     "run, and −ε_V per cycle does not depend on the tilt rate, so it scales with the "
+     "densification (its row); the paper's own −2e-5 1/s and 1e-3 imply 50 s of compaction "
+     "where two cycles at 5°/s take 16 s: its slope is read over part of the run, not said which"),
+    (("densification −ε_V after the cycles, θ_rev = 18°", "variation of Z, θ_rev = 18°"),
+     "measured (docs/results/paper/cycle18_compaction.py, 15 piles): the bulk compacts (the "
+     "interior window's C rises by −ε_V + 0.001), all of it while |θ| ≤ 15° between the "
+     "reversals (the passes beyond 15° dilate by +0.001), and per pile −ε_V goes with the "
+     "largest E_k of the rearrangements near ±18° (r = 0.60) and with the range of Z (r = "
+     "0.69); why it is ten times the paper's is not explained"),
+    (("maximal inertial number I_max",),
+     "measured (docs/results/inertial): not the definition; on the first loading of 3 piles "
+     "with a snapshot every 100 steps, the paper's coherent shear rate (the grains' "
+     "displacements averaged in 2 d̄ bands) gives I ≈ 1e-3 at the median between neighbouring "
+     "bands and 5e-5 to 2.3e-4 from the bottom to the top, and the mean shear from θ_r to "
+     "θ_a − 1° (a strain of 0.04 to 0.2) I = 2.6e-4 to 3.5e-4, near the report's estimate: our "
+     "piles creep before the avalanche about 30 times faster than the paper's 1e-5 implies (a "
+     "strain of 0.003 over the same range), which only their quiet intervals reach"),
+]
+
+
+def measured_reasons(label):
+    """The findings of MEASURED about the quantity `label`."""
+    return [finding for words, finding in MEASURED if any(w in label for w in words)]
+
+
 def outside_band(value, spread, band):
     """True when value ± spread (display units) does not meet the band [lo, hi]."""
     if band is None or value is None or not math.isfinite(value):
@@ -207,7 +252,7 @@ def flag_rows(rows, conditions):
             continue
         if not outside_band(m.value * q.scale, m.spread * q.scale, q.band):
             continue
-        reasons = known_reasons(q.label, conditions)
+        reasons = known_reasons(q.label, conditions) + measured_reasons(q.label)
         lo, hi = q.band
         why = "; ".join(reasons) if reasons else "no known reason in these conditions"
         notes[q.label] = f"outside the paper's band [{lo:g}, {hi:g}]{q.unit_text()}: {why}"

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .aggregate import describe, slide_average, split_branches
-from .columns import CYCLE_PROTOCOLS, DEPOSIT, LOADING, PROTOCOLS
+from .columns import CYCLE_PROTOCOLS, DEPOSIT, HOLD, LOADING, PROTOCOLS
 from .io import pile_geometry
 
 PAPER_A = 0.8  # σ_T/σ_N ≈ a tanθ on first loading
@@ -54,12 +54,23 @@ class Context:
 # --- per-run helpers ------------------------------------------------------------------------
 
 def first_loading(series):
-    """Boolean mask of the first loading piece (|θ_g| increasing from the start)."""
+    """Boolean mask of the first loading (|θ_g| increasing from the start): the first loading
+    piece and, in the same segment, the holds and loading pieces after it up to the last
+    loading piece before anything else. A tilt's rotation holds at each rearrangement (SPEC
+    §4) and then resumes: those holds are part of its loading to the avalanche; the hold at
+    θ_a (the avalanche and the rest) is not."""
     mask = np.zeros(len(series["theta_g"]), dtype=bool)
-    for piece in split_branches(series["segment"], series["branch"]):
-        if piece.branch == LOADING:
-            mask[piece.start:piece.stop] = True
+    pieces = split_branches(series["segment"], series["branch"])
+    first = next((k for k, p in enumerate(pieces) if p.branch == LOADING), None)
+    if first is None:
+        return mask
+    last = first
+    for k in range(first + 1, len(pieces)):
+        if pieces[k].segment != pieces[first].segment or pieces[k].branch not in (LOADING, HOLD):
             break
+        if pieces[k].branch == LOADING:
+            last = k
+    mask[pieces[first].start:pieces[last].stop] = True
     return mask
 
 

@@ -117,14 +117,41 @@ class Conditions(unittest.TestCase):
         self.assertIn("N = 1000 disks in L = 60 d", notes["avalanche angle θ_a"])
         self.assertIn("[6, 10] %", notes["maximal density of critical contacts ν_c"])
         self.assertIn("tilt rate 0.01°/step", notes["maximal density of critical contacts ν_c"])
-        # neither the rate nor N is known to move a: said so
-        self.assertIn("no known reason", notes["a in σ_T/σ_N ≈ a tanθ (first loading)"])
+        # neither the rate nor N is known to move a, but the window study measured where it
+        # comes from: that finding alone
+        note = notes["a in σ_T/σ_N ≈ a tanθ (first loading)"]
+        self.assertIn("measured (docs/results/window)", note)
+        self.assertNotIn("× the paper's", note)  # no rate reason
+        self.assertNotIn("no known reason", note)
 
     def test_the_papers_conditions_give_no_reason(self):
         c = self.c
         c.rate, c.disks, c.box_length = 0.001, 4000, 120.0
         notes = conditions.flag_rows([row("avalanche angle θ_a", 25.0, 1.0)], c)
         self.assertIn("no known reason", notes["avalanche angle θ_a"])
+
+    def test_the_papers_conditions_give_the_measured_findings(self):
+        # At the paper's conditions only MEASURED can explain a row: each flagged row below has
+        # its study's finding and nothing about the conditions; a row inside the band has no note.
+        c = self.c
+        c.rate, c.disks, c.box_length = 0.001, 4000, 120.0
+        rows = [row("initial coordination number Z", 3.25, 0.01),  # < 3.36
+                row("maximal inertial number I_max", 5e-4, 3e-5),  # > 2e-5
+                row("densification −ε_V after the cycles, θ_rev = 18°", 0.014, 0.002),  # > 2e-3
+                row("compaction rate dε_V/dt, θ_rev = 10°", -1.4e-4, 5e-5),  # < −4e-5
+                row("fabric anisotropy Λ, small cycles", 0.06, 0.01)]  # inside [0.03, 0.07]
+        notes = conditions.flag_rows(rows, c)
+        self.assertEqual(len(notes), 4)
+        self.assertNotIn("fabric anisotropy Λ, small cycles", notes)
+        where = {"initial coordination number Z": "docs/deposition.md",
+                 "maximal inertial number I_max": "docs/results/inertial",
+                 "densification −ε_V after the cycles, θ_rev = 18°": "cycle18_compaction.py",
+                 "compaction rate dε_V/dt, θ_rev = 10°": "docs/results/rates"}
+        for label, study in where.items():
+            self.assertIn(study, notes[label])
+            self.assertEqual(notes[label].count("measured ("), 1, label)  # one finding each
+            self.assertNotIn("× the paper's", notes[label])  # no rate reason
+            self.assertNotIn("N = ", notes[label])
 
 
 class Refusal(unittest.TestCase):

@@ -84,6 +84,31 @@ class Residual(unittest.TestCase):
         self.assertAlmostEqual(paper.residual_stress_ratio(series), expected, places=9)
 
 
+def tilt_with_rearrangement():
+    """A tilt 0 → 18° (loading), a hold at 18° (a rearrangement), 18° → 22° (loading), then the
+    hold at θ_a = 22° (avalanche and rest), all in segment 0 as the program writes it."""
+    theta = np.concatenate([[0.0], np.linspace(0.1, 18, 180), np.full(50, 18.0),
+                            np.linspace(18.1, 22, 40), np.full(60, 22.0)])
+    branch = np.concatenate([[0], np.ones(180), np.zeros(50), np.ones(40), np.zeros(60)])
+    return {"theta_g": theta, "theta": theta.copy(), "segment": np.zeros(theta.size),
+            "branch": branch}
+
+
+class FirstLoading(unittest.TestCase):
+    def test_a_tilt_goes_on_through_its_rearrangement_holds(self):
+        series = tilt_with_rearrangement()
+        mask = paper.first_loading(series)
+        # from the first loading sample (index 1) to the last one before the avalanche's hold
+        self.assertEqual(np.flatnonzero(mask).tolist(), list(range(1, 271)))
+        self.assertEqual(series["theta"][mask].max(), 22.0)
+
+    def test_a_cycle_stops_at_its_first_reversal(self):
+        series = cycle_series()
+        mask = paper.first_loading(series)
+        self.assertEqual(series["theta"][mask].max(), 18.0)
+        self.assertTrue(np.all(series["segment"][mask] == 0))
+
+
 class CompactionRate(unittest.TestCase):
     def test_linear(self):
         time = np.linspace(0, 30, 301)
