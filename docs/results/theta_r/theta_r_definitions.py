@@ -79,6 +79,8 @@ def main(out, ensembles):
             if not summary.is_file():
                 continue
             s = json.loads(summary.read_text())
+            if s.get("status") != "complete":  # a running tilt: its last snapshot is not at rest
+                continue
             last = sorted(run.glob("snapshots/step*.h5"))[-1]
             row = {"ensemble": pathlib.Path(ensemble).name, "pile": run.name,
                    "disks": s["disks"], "theta_a": s["theta_a"], "theta_r_program": s["theta_r"]}
