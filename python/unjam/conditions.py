@@ -204,14 +204,20 @@ MEASURED = [
      "the margin, 0.55 for the whole pile, 0.64 at 5 d̄, 0.72 ± 0.04 at 12–15 d̄, and the side "
      "walls carry half of the downhill load at 10°; the rest of the gap to 0.8 is not explained"),
     (("solid fraction C after the cycles",),
-     "measured (docs/deposition.md, docs/results/paper/README.md): C here is the interior "
-     "window's, which starts at 0.806 in our piles (the paper's pile: 0.785) and rises over the "
-     "cycles by the densification −ε_V of the same run, within 0.004 per pile"),
-    (("compaction rate dε_V/dt",),
+     "measured (docs/deposition.md, docs/results/paper/cycle18_compaction.py): C here is the "
+     "interior window's, which starts at 0.806 in our piles (the paper's pile: 0.785) and rises "
+     "over the cycles by about the densification −ε_V of the same run (at θ_rev = 18°: by "
+     "−ε_V + 0.001 ± 0.001 relative)"),
+    (("compaction rate dε_V/dt, θ_rev = 10°",),
      "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
-     "run, and −ε_V per cycle does not depend on the tilt rate, so it scales with the "
-     "densification (its row); the paper's own −2e-5 1/s and 1e-3 imply 50 s of compaction "
-     "where two cycles at 5°/s take 16 s: its slope is read over part of the run, not said which"),
+     "run (18 s), and −ε_V per cycle does not depend on the tilt rate; the paper's own −2e-5 "
+     "1/s and 1e-3 of densification imply 50 s of compaction where its two cycles at 5°/s take "
+     "16 s: its slope is read over part of the run, it does not say which"),
+    (("compaction rate dε_V/dt, θ_rev = 18°",),
+     "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
+     "run (32 s), and −ε_V per cycle does not depend on the tilt rate; the paper's −7e-5 1/s "
+     "over its 29 s of cycles is 2e-3 of densification, so the rate is ours because the "
+     "densification is (its row)"),
     (("densification −ε_V after the cycles, θ_rev = 18°", "variation of Z, θ_rev = 18°"),
      "measured (docs/results/paper/cycle18_compaction.py, 15 piles): the bulk compacts (the "
      "interior window's C rises by −ε_V + 0.001), all of it while |θ| ≤ 15° between the "
