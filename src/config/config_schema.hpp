@@ -152,6 +152,10 @@ void visit_step_fields(RunConfig& c, V& v) {
            "jittering at rest, see README)");
   v.field("check_every", s.check_every, at_least_one,
           "fixed: sweeps between two checks; adaptive: the longest wait is at least this");
+  v.field("first_check", s.first_check, non_negative,
+          "fixed: one more check after this many sweeps, before the first of check_every; a "
+          "step it finds converged ends there, others go on as without it (0, or >= "
+          "check_every: none)");
   v.choice("order", s.order, order_choices,
            "sweep direction: forward | backward | symmetric (forward and backward in turn)");
   v.field("max_sweeps", s.max_sweeps, at_least_one, "sweep cap per step");

@@ -213,7 +213,8 @@ ConvergenceNorms check(const ContactProblem& p, SolverWorkspace& ws, double tol)
 // When to run the next check pass. The criterion is evaluated on the impulses a solve returns,
 // by the check pass alone; the cadence only chooses when to look, so it changes how many
 // sweeps a solve does past convergence, never what converged means.
-//   fixed: every check_every sweeps (SPEC §2.4); the default.
+//   fixed: every check_every sweeps (SPEC §2.4); the default, with one early check after
+// first_check sweeps (solve_packed: it only ends the solves it finds converged).
 //   adaptive: after the first sweep (a quiet step of a slow loading converges in one), then at
 // the sweep where the decrease of the norms predicts convergence. With η the criterion's worst
 // ratio (converged when η < 1; criterion_ratio) at the last two checks, after s1 < s2 sweeps,
@@ -459,6 +460,10 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     apply_packet_impulses<W>(packed, ws.packet_count, p.bodies.data());
   }
   CheckSchedule cadence(s);
+  // The early check (SolverSettings::first_check): if the criterion does not hold there, the
+  // solve goes on as if it had not been made, to the cadence's first check.
+  const bool early_check =
+      s.cadence == CheckCadence::fixed && s.first_check > 0 && s.first_check < s.check_every;
   Momentum<W> momentum(ws.momentum_impulses, ws.momentum_bodies);
   bool exact_velocities = true;  // v = v_free + M⁻¹ H R as the sweeps keep it
   bool fallen_back = false;      // the budget is spent: plain sweeps from the best iterate
@@ -467,7 +472,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     return accelerated && stats.sweeps >= s.accelerate_after &&
            stats.accelerated_sweeps < s.accelerate_sweeps;
   };
-  for (int wait = cadence.first_wait(); stats.sweeps < s.max_sweeps;) {
+  for (int wait = early_check ? s.first_check : cadence.first_wait();
+       stats.sweeps < s.max_sweeps;) {
     const int batch = std::min(wait, s.max_sweeps - stats.sweeps);
     const auto t0 = Clock::now();
     for (int k = 0; k < batch; ++k, ++stats.sweeps) {
@@ -506,6 +512,10 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
     stats.sweep_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats.check_seconds += seconds_since(t1);
     if (stats.converged) break;
+    if (early_check && stats.sweeps == s.first_check) {
+      wait = cadence.first_wait() - s.first_check;
+      continue;
+    }
     const double ratio = criterion_ratio(stats.norms, s.norm);
     wait = cadence.next_wait(stats.sweeps, ratio);
     if (accelerated && stats.accelerated_sweeps == 0) best.before_start(ratio);

@@ -51,6 +51,13 @@ struct SolverSettings {
   double tol = 1.666e-4;                         // tolerance of the norms [-]
   CheckCadence cadence = CheckCadence::fixed;    // when to check (adaptive: see CheckSchedule)
   int check_every = 10;  // fixed: sweeps between two checks; adaptive: the least longest wait
+  // fixed: one more check after this many sweeps, before the first of every check_every (0, or
+  // not below check_every: none). A solve it finds converged returns there; otherwise the solve
+  // goes on exactly as without it. Most steps of a slow loading are converged by then: on a
+  // 4000-disk pile tilted 0 → 10°, 88 % at 5 sweeps (85 % at 3), so a quiet step does 5 sweeps
+  // instead of 10. At 3 a 1000-disk deposition settles 24 % later (at 2, 3×: the pile jitters as
+  // with the adaptive cadence); at 5 as at 10 (CHANGELOG).
+  int first_check = 5;
   SweepOrder order = SweepOrder::backward;  // direction of the sweeps
   int max_sweeps = 10000;                   // sweep cap per step
   int scramble_every = 0;          // a new seeded random order every this many sweeps (0 = never)

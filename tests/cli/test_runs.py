@@ -113,7 +113,10 @@ class Tilt(unittest.TestCase):
             unjam("run", config, "-o", f"{tmp}/tilt", "-q")
             s = summary(f"{tmp}/tilt")
         print(f"\ntiny tilt: theta_a = {s['theta_a']:.2f}, theta_r = {s['theta_r']:.2f}")
-        self.assertTrue(5 < s["theta_r"] < s["theta_a"] < 40, s)
+        # A real avalanche, before the 60° at which the search gives up. The tiny piles' θ_a
+        # spreads widely: 18–45° over seeds 1–12 at f7e93b6, 26–48° with the check after 5
+        # sweeps (the same pile: 27.6°, then 40.8°).
+        self.assertTrue(5 < s["theta_r"] < s["theta_a"] < 55, s)
 
 
 class OnsetRule(unittest.TestCase):

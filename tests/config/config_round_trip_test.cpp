@@ -49,6 +49,7 @@ void expect_same(const RunConfig& a, const RunConfig& b) {
   EXPECT_EQ(sa.tol, sb.tol);
   EXPECT_EQ(sa.cadence, sb.cadence);
   EXPECT_EQ(sa.check_every, sb.check_every);
+  EXPECT_EQ(sa.first_check, sb.first_check);
   EXPECT_EQ(sa.order, sb.order);
   EXPECT_EQ(sa.max_sweeps, sb.max_sweeps);
   EXPECT_EQ(sa.relaxation, sb.relaxation);
@@ -109,9 +110,9 @@ TEST(ConfigRoundTrip, EveryDefaultKeyHasAComment) {
     EXPECT_NE(line.find(" = "), std::string::npos) << line;
     EXPECT_NE(line.find("  # "), std::string::npos) << line;
   }
-  // 2 top-level + pile 11 + contact 5 + time 2 + solver 13 + protocol 8 + detector 7 + measure 6
+  // 2 top-level + pile 11 + contact 5 + time 2 + solver 14 + protocol 8 + detector 7 + measure 6
   // + output 9 keys (segments are shown commented out).
-  EXPECT_EQ(keys, 63);
+  EXPECT_EQ(keys, 64);
 }
 
 // The alert distance is derived where the run starts: 0.1 × r_min = 0.1 × 1 mm. One rounded
@@ -200,6 +201,7 @@ RunConfig awkward_config() {
   s.tol = 5e-324 * 1e10;
   s.cadence = CheckCadence::fixed;
   s.check_every = 7;
+  s.first_check = 3;
   s.order = SweepOrder::symmetric;  // plain sweeps only: the momentum diverges with it
   s.method = SolverMethod::nlgs;
   s.max_sweeps = 70001;

@@ -76,36 +76,43 @@ TEST_P(Column, FirstStepForcesWithinTheSolverTolerance) {
   }
 }
 
-// At rest for 1000 steps at the default tolerance with a check every 10 sweeps: every step
-// re-solves the same problem from the last impulses (warm start) with 10 sweeps, so the sweeps
-// keep converging and the forces reach the exact static ones to rounding (1e-12 of the total
-// weight; measured ≈ 1e-16). The overlaps are those left by the first, cold-started step, never
-// pushed out: its velocity error up to k² tol g h (see above) acting for one step, k² tol g h².
+// At rest for 1000 steps at the default tolerance with a check every 10 sweeps and no early
+// check: every step re-solves the same problem from the last impulses (warm start) with 10
+// sweeps, so the sweeps keep converging and the forces reach the exact static ones to rounding
+// (1e-12 of the total weight; measured ≈ 1e-16). The overlaps are those left by the first,
+// cold-started step, never pushed out: its velocity error up to k² tol g h (see above) acting
+// for one step, k² tol g h².
 TEST_P(Column, AtRestEachContactCarriesTheWeightAbove) {
   const int k = GetParam();
   World w = column(k, 0.05, 0.1, random_radii(k, k));
   StepSettings s = paper_settings(0.5 * test::kDMin, 0.5);
   s.solver.cadence = CheckCadence::fixed;
+  s.solver.first_check = 0;
   MoreauJean mj;
   for (int step = 0; step < 1000; ++step) mj.step(w, s);
   expect_carries_weight_above(w, s.h, 1e-12);
   EXPECT_LT(max_overlap(w), k * k * s.solver.tol * w.gravity * s.h * s.h);
 }
 
-// The same with the adaptive cadence: a step stops at the first check that passes, so the
-// forces stay within the tolerance bound of the first step (k² tol of the total weight, see
-// above) instead of converging to rounding, and the error does not accumulate over the 1000
-// steps: each step starts from the last solution and only improves it. Each step's residual
-// normal velocity (below the bound k² tol g h) may close the overlaps a little more every step.
-TEST_P(Column, AtRestWithTheAdaptiveCheckForcesStayWithinTheTolerance) {
+// The same with the adaptive cadence and with the defaults' early check (after 5 sweeps): a
+// step stops at the first check that passes, so the forces stay within the tolerance bound of
+// the first step (k² tol of the total weight, see above) instead of converging to rounding, and
+// the error does not accumulate over the 1000 steps: each step starts from the last solution
+// and only improves it (measured with the early check: 2e-8 of the weight at k = 20, rounding at
+// k ≤ 10). Each step's residual normal velocity (below the bound k² tol g h) may close the
+// overlaps a little more every step.
+TEST_P(Column, AtRestWithAnEarlyStopForcesStayWithinTheTolerance) {
   const int k = GetParam();
-  World w = column(k, 0.05, 0.1, random_radii(k, k));
-  StepSettings s = paper_settings(0.5 * test::kDMin, 0.5);
-  s.solver.cadence = CheckCadence::adaptive;
-  MoreauJean mj;
-  for (int step = 0; step < 1000; ++step) ASSERT_TRUE(mj.step(w, s).solve.converged);
-  expect_carries_weight_above(w, s.h, k * k * s.solver.tol);
-  EXPECT_LT(max_overlap(w), 1000 * k * k * s.solver.tol * w.gravity * s.h * s.h);
+  for (const CheckCadence cadence : {CheckCadence::adaptive, CheckCadence::fixed}) {
+    World w = column(k, 0.05, 0.1, random_radii(k, k));
+    StepSettings s = paper_settings(0.5 * test::kDMin, 0.5);
+    s.solver.cadence = cadence;
+    MoreauJean mj;
+    for (int step = 0; step < 1000; ++step) ASSERT_TRUE(mj.step(w, s).solve.converged);
+    SCOPED_TRACE(cadence == CheckCadence::adaptive ? "adaptive" : "fixed, early check");
+    expect_carries_weight_above(w, s.h, k * k * s.solver.tol);
+    EXPECT_LT(max_overlap(w), 1000 * k * k * s.solver.tol * w.gravity * s.h * s.h);
+  }
 }
 
 // Equal disks between the side walls, touching both (L = d, gap 0 on each side): the side walls
@@ -116,6 +123,7 @@ TEST_P(Column, BetweenTheSideWallsEachContactCarriesTheWeightAbove) {
   World w = column(k, r, 2 * r, std::vector<double>(k, r));
   StepSettings s = paper_settings(r, 0.5);
   s.solver.cadence = CheckCadence::fixed;  // to rounding, as above
+  s.solver.first_check = 0;
   MoreauJean mj;
   for (int step = 0; step < 1000; ++step) mj.step(w, s);
   EXPECT_EQ(w.contacts.size(), static_cast<std::size_t>(3 * k));  // floor, k − 1 pairs, 2k sides

@@ -35,14 +35,16 @@ std::uint64_t run(World w, const StepSettings& s, int steps) {
 // when anything changes the floating-point operations of a step (their order included). A
 // change that does so on purpose (e.g. a reordered sweep) must update them in the same commit
 // and say why; an unexpected change means results are no longer reproducible across builds.
-//   kGoldenHash: the default settings (the accelerated method, a check every 10 sweeps, backward
-// sweeps, overlap recovery 0.01 beyond a slop of 1e-4 d̄). It changed when these became the
-// defaults (issue 8): 0x2ce3bb4d05d314e1 with the adaptive check cadence (dropped: it kept deep
-// piles vibrating at rest), 0x6f4758f83f9eadbd with adaptive and the plain sweeps,
-// 0x53bd626e161a54b9 before that without the slop.
+//   kGoldenHash: the default settings (the accelerated method, a check after 5 sweeps and then
+// every 10, backward sweeps, overlap recovery 0.01 beyond a slop of 1e-4 d̄). It changed when
+// these became the defaults (issue 8): 0xee1660f53e781668 without the check after 5 sweeps
+// (first_check; the steps it finds converged end 5 sweeps earlier), 0x2ce3bb4d05d314e1 with
+// the adaptive check cadence (dropped: it kept deep piles vibrating at rest),
+// 0x6f4758f83f9eadbd with adaptive and the plain sweeps, 0x53bd626e161a54b9 before that
+// without the slop.
 //   kGoldenHashReference: the engine before the adaptive cadence (a check every 10 sweeps,
 // forward sweeps, overlaps kept), selectable as the reference; unchanged since it was written.
-constexpr std::uint64_t kGoldenHash = 0xee1660f53e781668;
+constexpr std::uint64_t kGoldenHash = 0xd6b3f5609dc8695a;
 constexpr std::uint64_t kGoldenHashReference = 0x927d48ecc7456096;
 
 TEST(Determinism, GoldenHash) {
@@ -54,6 +56,7 @@ TEST(Determinism, GoldenHashReferenceSettings) {
   StepSettings s = settings(false, 0);
   s.solver.method = SolverMethod::nlgs;
   s.solver.cadence = CheckCadence::fixed;
+  s.solver.first_check = 0;
   s.solver.order = SweepOrder::forward;
   s.law.overlap_recovery = 0.0;
   const std::uint64_t h = run(initial(), s, kSteps);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "local_law.hpp"
@@ -151,7 +153,7 @@ TEST(Nlgs, StrictModeThrowsAtTheCap) {
   const SolveStats st = solve_contacts(lenient, s);
   EXPECT_FALSE(st.converged);
   EXPECT_EQ(st.sweeps, 20);
-  EXPECT_EQ(st.checks, 2);
+  EXPECT_EQ(st.checks, 3);  // after first_check (5) sweeps, then after 10 and 20
   s.strict = true;
   ContactProblem strict = cap.problem;
   EXPECT_THROW(solve_contacts(strict, s), SolverNotConverged);
@@ -181,7 +183,8 @@ TEST(Nlgs, AdaptiveCadenceStopsSoonAfterTheCriterionHolds) {
 }
 
 // A problem warm-started from its own solution (a quiet step of a slow loading) is solved by one
-// sweep and one check with the adaptive cadence, where the fixed cadence spends check_every.
+// sweep and one check with the adaptive cadence, where the fixed cadence spends first_check
+// sweeps, or check_every without the early check.
 TEST(Nlgs, ConvergedWarmStartTakesOneSweep) {
   const Captured& cap = captured();
   ContactProblem solved = cap.problem;
@@ -197,7 +200,41 @@ TEST(Nlgs, ConvergedWarmStartTakesOneSweep) {
   EXPECT_EQ(st.checks, 1);
   s.cadence = CheckCadence::fixed;
   ContactProblem f = again;
-  EXPECT_EQ(solve_contacts(f, s).sweeps, s.check_every);
+  const SolveStats early = solve_contacts(f, s);
+  EXPECT_EQ(early.sweeps, s.first_check);
+  EXPECT_EQ(early.checks, 1);
+  s.first_check = 0;
+  ContactProblem g = again;
+  EXPECT_EQ(solve_contacts(g, s).sweeps, s.check_every);
+}
+
+// The early check only ends a solve: where it fails, the solve goes on as without it, bit for
+// bit, whatever the method (the momentum's restarts and the fallback's best iterate are fed by
+// the cadence's checks alone). A problem not converged after first_check sweeps, solved with
+// and without the early check, from the defaults and with plain sweeps.
+TEST(Nlgs, AFailedEarlyCheckChangesNothing) {
+  const Captured& cap = captured();
+  for (const SolverMethod method : {SolverMethod::accelerated, SolverMethod::nlgs}) {
+    SolverSettings s = cap.settings.solver;
+    s.method = method;
+    s.cadence = CheckCadence::fixed;
+    ContactProblem with = cap.problem, without = cap.problem;
+    const SolveStats a = solve_contacts(with, s);
+    s.first_check = 0;
+    const SolveStats b = solve_contacts(without, s);
+    ASSERT_GT(b.sweeps, 5);  // not converged at the early check
+    EXPECT_EQ(a.sweeps, b.sweeps);
+    EXPECT_EQ(a.checks, b.checks + 1);
+    for (std::size_t k = 0; k < with.contacts.size(); ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(with.contacts[k].rn),
+                std::bit_cast<std::uint64_t>(without.contacts[k].rn));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(with.contacts[k].rt),
+                std::bit_cast<std::uint64_t>(without.contacts[k].rt));
+    }
+    for (std::size_t k = 0; k < with.bodies.size(); ++k)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(with.bodies[k].vx),
+                std::bit_cast<std::uint64_t>(without.bodies[k].vx));
+  }
 }
 
 // A tighter tolerance is met too, and moves the solution by less than the default tolerance

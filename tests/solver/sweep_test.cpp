@@ -81,7 +81,8 @@ std::vector<std::uint32_t> visiting_order(std::size_t n, bool shuffle, std::uint
 std::vector<ContactProblem> captured_problems() {
   std::vector<ContactProblem> problems;
   World w = test::lattice_pile(100, 10, 3);
-  const StepSettings s = test::paper_settings(0.5 * test::kDMin, 0.5);
+  StepSettings s = test::paper_settings(0.5 * test::kDMin, 0.5);
+  s.solver.first_check = 0;  // the problems these tests were written on: the momentum restarts
   MoreauJean mj;
   for (int k = 0; k < 600; ++k) {
     if (k % 100 == 99) mj.capture_next_problem();
