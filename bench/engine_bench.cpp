@@ -163,6 +163,7 @@ int main(int argc, char** argv) {
   using namespace unjam::bench;
   CLI::App app{"engine_bench: time the engine on a deposited pile"};
   int disks = 4000, steps = 1000, problems = 3, repeats = 3, runs = 3, lanes = 0;
+  int first_check = SolverSettings{}.first_check;
   std::uint64_t seed = 1;
   std::string machine = host_name(), cache,
               results_dir = std::string(UNJAM_SOURCE_DIR) + "/bench/results", note;
@@ -184,6 +185,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"adaptive", "fixed"}));
   app.add_option("--order", order, "sweep order: forward, backward or symmetric")
       ->check(CLI::IsMember({"forward", "backward", "symmetric"}));
+  app.add_option("--first-check", first_check,
+                 "fixed cadence: the early check's sweeps (0 = none; default: the engine's)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   if (cache.empty())
     cache = (std::filesystem::canonical("/proc/self/exe").parent_path() /
@@ -194,6 +198,7 @@ int main(int argc, char** argv) {
   const double load = load_average();
   StepSettings s = paper_step_settings(2e-3);
   s.solver.cadence = cadence == "fixed" ? CheckCadence::fixed : CheckCadence::adaptive;
+  s.solver.first_check = first_check;
   s.solver.order = order == "forward"    ? SweepOrder::forward
                    : order == "backward" ? SweepOrder::backward
                                          : SweepOrder::symmetric;
