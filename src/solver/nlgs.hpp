@@ -55,8 +55,9 @@ struct SolverSettings {
   // not below check_every: none). A solve it finds converged returns there; otherwise the solve
   // goes on exactly as without it. Most steps of a slow loading are converged by then: on a
   // 4000-disk pile tilted 0 → 10°, 88 % at 5 sweeps (85 % at 3), so a quiet step does 5 sweeps
-  // instead of 10. At 3 a 1000-disk deposition settles 24 % later (at 2, 3×: the pile jitters as
-  // with the adaptive cadence); at 5 as at 10 (CHANGELOG).
+  // instead of 10. The pile held at rest keeps the E_k of a check every 10 (8e-11 m g d̄ per
+  // grain); checking every 3 sweeps a 1000-disk deposition settles 24 % later, every 2 sweeps
+  // 3× later, as the pile jitters (the adaptive cadence's fault); with this check 10 % (CHANGELOG).
   int first_check = 5;
   SweepOrder order = SweepOrder::backward;  // direction of the sweeps
   int max_sweeps = 10000;                   // sweep cap per step
