@@ -461,7 +461,8 @@ void solve_packed(ContactProblem& p, const SolverSettings& s, std::int32_t n_dis
   }
   CheckSchedule cadence(s);
   // The early check (SolverSettings::first_check): if the criterion does not hold there, the
-  // solve goes on as if it had not been made, to the cadence's first check.
+  // solve goes on to the cadence's first check as if it had not been made (bit for bit when the
+  // momentum starts after it, as by default: before the momentum a check changes nothing).
   const bool early_check =
       s.cadence == CheckCadence::fixed && s.first_check > 0 && s.first_check < s.check_every;
   Momentum<W> momentum(ws.momentum_impulses, ws.momentum_bodies);
