@@ -18,6 +18,8 @@ import os
 import tomllib
 from dataclasses import dataclass, field
 
+from .io import complete_piles
+
 # The paper's conditions (SPEC §2–§5, presets/paper.toml).
 PAPER = {"disks": 4000, "box_length": 120.0, "mu": 0.5, "rate": 0.001, "h": 2e-4,
          "tol": 1.666e-4, "piles": 50}
@@ -39,7 +41,8 @@ class Conditions:
     rate: float = None  # tilt rate [°/step]
     h: float = None  # time step [s]
     tol: float = None  # solver tolerance [-]
-    piles: int = 0  # deposited piles listed
+    piles: int = 0  # deposited piles counted (all listed, or the complete ones)
+    listed_piles: int = 0  # deposited piles listed in ensemble.json
     runs: int = 0  # runs listed
     complete: int = 0  # runs complete
     wall_seconds: float = 0.0  # summed over the runs' timing.csv [s]
@@ -64,7 +67,9 @@ class Conditions:
             f"rate         {vs(self.rate, 'rate', '{:g}')} °/step",
             f"h            {vs(self.h, 'h', '{:g}')} s",
             f"tol          {vs(self.tol, 'tol', '{:g}')}",
-            f"piles        {vs(self.piles, 'piles')}",
+            f"piles        {vs(self.piles, 'piles')}"
+            + (f", the complete ones of {self.listed_piles} listed"
+               if self.piles < self.listed_piles else ""),
             f"runs         {self.complete} of {self.runs} complete",
             f"wall time    {_duration(self.wall_seconds)} summed over the runs",
             f"CPU time     {_duration(self.cpu_seconds)} summed over the runs"
@@ -117,17 +122,23 @@ def _timing_seconds(path):
     return totals[0] + last[0], totals[1] + last[1]
 
 
-def read_conditions(directory):
-    """Conditions of the ensemble in `directory`; raises NotAnEnsemble without ensemble.json."""
+def read_conditions(directory, only_complete_piles=False):
+    """Conditions of the ensemble in `directory`, of its complete piles alone with
+    only_complete_piles (io.complete_piles); raises NotAnEnsemble without ensemble.json."""
     listing = os.path.join(directory, "ensemble.json")
     if not os.path.isfile(listing):
         raise NotAnEnsemble(f"{directory} is not an ensemble directory (no ensemble.json); "
                             "make one with `unjam ensemble FILE` or `unjam reproduce`")
     entries = _json(listing).get("runs", [])
+    listed_piles = len({e.get("pile") for e in entries})
+    if only_complete_piles:
+        keep = complete_piles(directory)
+        entries = [e for e in entries if e.get("pile") in keep]
     spec = _toml(os.path.join(directory, "ensemble.toml"))
     c = Conditions(directory=os.path.abspath(directory), base=str(spec.get("base", "unknown")))
     c.runs = len(entries)
     c.piles = len({e.get("pile") for e in entries})
+    c.listed_piles = listed_piles
     c.protocols = list(spec.get("protocols", sorted({e.get("protocol", "") for e in entries
                                                       if e.get("protocol") != "deposit"})))
     for e in entries:

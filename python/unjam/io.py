@@ -155,15 +155,39 @@ def _listed_runs(directory):
     return found
 
 
-def load_ensemble(directory, include_running=False):
+def _status(run_dir):
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as handle:
+            return json.load(handle).get("status", "")
+    except (OSError, ValueError):
+        return ""
+
+
+def complete_piles(directory):
+    """The piles of ensemble.json all of whose listed runs are complete (their deposition
+    included): a consistent subset of an ensemble that is still running."""
+    done = {}
+    for entry, run_dir in _listed_runs(directory):
+        if "pile" in entry:
+            done[entry["pile"]] = done.get(entry["pile"], True) and _status(run_dir) == "complete"
+    return {pile for pile, ok in done.items() if ok}
+
+
+def load_ensemble(directory, include_running=False, only_complete_piles=False):
     """Load an ensemble directory, grouped by protocol.
 
     Failed runs are always left out; running (unfinished) runs are left out unless
     include_running, since a shorter run truncates the ensemble curves (aggregate.common_length).
+    With only_complete_piles, so are all the runs of a pile with a run not complete
+    (complete_piles), so that every row of a report counts the same piles.
     ensemble.json's protocol and pile override the run's summary.
     """
+    keep = complete_piles(directory) if only_complete_piles else None
     by_protocol, skipped = {}, []
     for entry, run_dir in _listed_runs(directory):
+        if keep is not None and entry.get("pile") not in keep:
+            skipped.append((entry.get("name", run_dir), "its pile has runs not complete"))
+            continue
         run = load_run(run_dir)
         for key in ("name", "pile", "protocol"):
             if key in entry:

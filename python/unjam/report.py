@@ -127,11 +127,14 @@ def write_html(path, ensemble, curves, table, png_paths, cond=None, notes=None):
         handle.write(page)
 
 
-def build_report(directory, include_running=False, width=aggregate.SLIDE_WINDOW):
+def build_report(directory, include_running=False, width=aggregate.SLIDE_WINDOW,
+                 only_complete_piles=False):
     """Aggregate, draw and tabulate an ensemble directory; returns the report.html path.
+    only_complete_piles: the piles all of whose runs are complete, alone (a running ensemble).
     Raises conditions.NotAnEnsemble for a directory without ensemble.json."""
-    cond = conditions.read_conditions(directory)
-    ensemble = io.load_ensemble(directory, include_running=include_running)
+    cond = conditions.read_conditions(directory, only_complete_piles)
+    ensemble = io.load_ensemble(directory, include_running=include_running,
+                                only_complete_piles=only_complete_piles)
     curves, angles = aggregate.aggregate_ensemble(ensemble, width)
     aggregate.write_aggregates(directory, curves, angles)
     ctx = paper.Context(ensemble, curves, angles)
@@ -154,14 +157,20 @@ def main(argv=None):
                         help="also use unfinished runs (they truncate the ensemble curves)")
     parser.add_argument("--window", type=float, default=aggregate.SLIDE_WINDOW,
                         help="slide-average window in θ [°] (default 1)")
+    parser.add_argument("--complete-piles", action="store_true",
+                        help="only the piles all of whose runs are complete, so that every "
+                             "row counts the same piles (a report of a running ensemble)")
     args = parser.parse_args(argv)
+    if args.complete_piles and args.include_running:
+        parser.error("--complete-piles and --include-running exclude each other")
     if not os.path.isdir(args.ensemble_dir):
         parser.error(f"{args.ensemble_dir} is not a directory")
     try:
         conditions.read_conditions(args.ensemble_dir)
     except conditions.NotAnEnsemble as why:
         parser.error(str(why))
-    path = build_report(args.ensemble_dir, args.include_running, args.window)
+    path = build_report(args.ensemble_dir, args.include_running, args.window,
+                        args.complete_piles)
     with open(os.path.join(args.ensemble_dir, "conditions.txt")) as handle:
         print(handle.read(), file=sys.stderr, end="")
     print(path)

@@ -87,6 +87,15 @@ class Conditions(unittest.TestCase):
         self.c.wall_seconds = 90.0
         self.assertIn("wall time    1.5 min", "\n".join(self.c.lines()))
 
+    def test_only_the_complete_piles(self):
+        # write_ensemble: pile 0's deposit and tilt complete, pile 1's both running
+        c = conditions.read_conditions(self.tmp.name, only_complete_piles=True)
+        self.assertEqual((c.piles, c.listed_piles, c.runs, c.complete), (1, 2, 2, 2))
+        self.assertEqual(c.wall_seconds, 1800.0 + 900.0)
+        self.assertIn("piles        1 (paper: 50), the complete ones of 2 listed",
+                      "\n".join(c.lines()))
+        self.assertNotIn("the complete ones", "\n".join(self.c.lines()))  # all piles counted
+
     def test_times_are_summed_over_the_processes_of_a_resumed_run(self):
         # The first process of a run wrote rows up to 15 s of wall time (12.5 s of CPU) and was
         # killed; its resumption counts from 0 again and wrote rows up to 30 s (25 s), the last

@@ -53,6 +53,25 @@ class LoadEnsemble(unittest.TestCase):
         self.assertEqual([r.pile for r in with_running.runs("cycle18")], [0, 1, 3])
         self.assertEqual([r.pile for r in scanned.runs("cycle18")], [0, 1])
 
+    def test_only_complete_piles(self):
+        # pile 0: a deposit and a tilt, both complete; pile 1: its deposit complete, its tilt
+        # running. With only_complete_piles pile 1 is left out whole, its complete deposit too,
+        # even with include_running.
+        with tempfile.TemporaryDirectory() as tmp:
+            entries = []
+            for name, status in (("d_p0", "complete"), ("t_p0", "complete"),
+                                 ("d_p1", "complete"), ("t_p1", "running")):
+                write_run(tmp, name, status, "0,0,1\n10,0.01,1\n")
+                entries.append({"name": name, "pile": int(name[-1]), "dir": name,
+                                "protocol": "deposit" if name[0] == "d" else "tilt"})
+            write(os.path.join(tmp, "ensemble.json"), json.dumps({"runs": entries}))
+            self.assertEqual(io.complete_piles(tmp), {0})
+            everything = io.load_ensemble(tmp, include_running=True)
+            complete = io.load_ensemble(tmp, include_running=True, only_complete_piles=True)
+        self.assertEqual(everything.piles(), [0, 1])
+        self.assertEqual(complete.piles(), [0])
+        self.assertEqual(sorted(n for n, _ in complete.skipped), ["d_p1", "t_p1"])
+
     def test_geometry_from_config(self):
         with tempfile.TemporaryDirectory() as tmp:
             write(os.path.join(tmp, "config.toml"),
