@@ -230,11 +230,11 @@ MEASURED = [
      "over its 29 s of cycles is 2e-3 of densification, so the rate is ours because the "
      "densification is (its row)"),
     (("densification −ε_V after the cycles, θ_rev = 18°", "variation of Z, θ_rev = 18°"),
-     "measured (docs/results/paper/cycle18_compaction.py, 15 piles): the bulk compacts (the "
+     "measured (docs/results/paper/cycle18_compaction.py, 20 piles): the bulk compacts (the "
      "interior window's C rises by −ε_V + 0.001), all of it while |θ| ≤ 15° between the "
-     "reversals (the passes beyond 15° dilate by +0.001), and per pile −ε_V goes with the "
-     "largest E_k of the rearrangements near ±18° (r = 0.60) and with the range of Z (r = "
-     "0.69); why it is ten times the paper's is not explained"),
+     "reversals (the passes beyond 15° dilate by +0.0007), and per pile −ε_V goes with the "
+     "largest E_k of the rearrangements near ±18° (r = 0.65) and with the range of Z (r = "
+     "0.79); why it is ten times the paper's is not explained"),
     (("maximal inertial number I_max",),
      "measured (docs/results/inertial): not the definition; on the first loading of 3 piles "
      "with a snapshot every 100 steps, the paper's coherent shear rate (the grains' "
