@@ -28,7 +28,6 @@ import csv
 import json
 import math
 import pathlib
-import sys
 
 import numpy as np
 
@@ -37,7 +36,7 @@ from unjam.io import load_snapshot, read_series
 
 BAND = 2.0          # band height [d̄]
 WALL_MARGIN = 5.0   # disks this close to a side wall are left out [d̄]
-ONSET_MARGIN = 1.0  # the report's: the last degree before θ_a is the onset [°]
+ONSET_MARGIN = paper.ONSET_MARGIN  # the report's: the last degree before θ_a is the onset [°]
 C = 0.8             # solid fraction in P (the report uses the pile's, 0.80-0.81)
 
 
