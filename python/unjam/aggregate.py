@@ -1,12 +1,17 @@
 """Ensemble aggregation (SPEC §6).
 
-1. Alignment. All piles of a protocol follow the same θ_g(t) while they rotate, so samples of
-   equal index are equal states of the protocol. Runs may still differ in length (a tilt stops
-   rotating at each pile's own avalanche; a relaxation may end at rest). We keep the common
-   prefix: the first L samples, L = the shortest run, cut further at the first sample where
-   θ_g differs between piles. Beyond it the piles no longer follow the same protocol, so an
-   average would mix different states. (Rejected: averaging over the piles still present,
-   which biases the tail towards the piles with the largest θ_a.)
+1. Alignment (align). All piles of a protocol follow the same θ_g path while they rotate, but
+   each stops at its own events: a tilt stops rotating at the pile's avalanche, and an event too
+   small to be the avalanche (a rearrangement, SPEC §4) holds the rotation until rest, then it
+   resumes from the held angle. A rearrangement's hold is the pile's, not the protocol's: it is
+   left out, so that it delays only its pile. The rest is aligned piece by piece (pieces of
+   constant segment and branch, item 3): a hold of the protocol sample by sample, a rotation by
+   θ_g (each pile's sample nearest to the reference pile's θ_g; the reference is the first pile
+   without a rearrangement, and where no pile held, this is the same sample index). The aligned
+   curves stop after the first piece whose end is not common to all piles (their θ_g or length
+   differ): beyond it the piles no longer follow the same protocol, so an average would mix
+   different states. (Rejected: averaging over the piles still present, which biases the tail
+   towards the piles with the largest θ_a.)
 2. Mean and standard deviation over piles at each sample index; the standard deviation is the
    sample one (ddof = 1), NaN for a single pile. Directions (AXIAL_COLUMNS) are axial data,
    defined modulo 180°: see axial_mean_std.
@@ -18,6 +23,7 @@
 """
 
 import csv
+import dataclasses
 import os
 from dataclasses import dataclass, field
 
@@ -58,7 +64,7 @@ class EnsembleCurve:
     protocol: str
     piles: list  # pile indices averaged
     length: int
-    index: dict  # INDEX_COLUMNS of the first run (common to all piles)
+    index: dict  # INDEX_COLUMNS of the alignment's reference run (reference_run)
     mean: dict  # column -> mean over piles
     std: dict  # column -> standard deviation over piles
     slide: dict = field(default_factory=dict)  # column -> slide average of the mean
@@ -66,14 +72,90 @@ class EnsembleCurve:
     pieces: list = field(default_factory=list)  # [Piece]
 
 
-def common_length(runs, tolerance=THETA_G_TOLERANCE):
-    """Length of the common prefix of the runs on which all have samples and the same θ_g."""
-    length = min(len(run) for run in runs)
-    if length == 0:
-        return 0
-    theta_g = np.array([run.series["theta_g"][:length] for run in runs])
-    differs = np.any(np.abs(theta_g - theta_g[0]) > tolerance, axis=0)
-    return int(np.argmax(differs)) if differs.any() else length
+def rotation_samples(series):
+    """Indices of a run's samples without its rearrangements' holds: the hold pieces that lie
+    between two rotation pieces of the same segment and branch."""
+    pieces = split_branches(series["segment"], series["branch"])
+    keep = np.ones(len(series["segment"]), dtype=bool)
+    for before, hold, after in zip(pieces, pieces[1:], pieces[2:]):
+        within = before.segment == hold.segment == after.segment
+        if within and hold.branch == HOLD and before.branch == after.branch != HOLD:
+            keep[hold.start:hold.stop] = False
+    return np.nonzero(keep)[0]
+
+
+def _nearest(sorted_values, targets):
+    """Index in sorted_values of the value nearest to each target."""
+    if len(sorted_values) == 1:
+        return np.zeros(len(targets), dtype=int)
+    right = np.clip(np.searchsorted(sorted_values, targets), 1, len(sorted_values) - 1)
+    left = right - 1
+    return np.where(targets - sorted_values[left] <= sorted_values[right] - targets, left, right)
+
+
+def _align_rotation(angles, tolerance):
+    """(sample indices per pile, whether the piece ends together) of one rotation piece, given
+    each pile's θ_g over the piece (angles[0] the reference). The piles' last θ_g agree within
+    one sample spacing where the protocol ends the piece (a reversal, a zero crossing), since a
+    pile that held is on a shifted grid; they differ by more where a pile's avalanche ends it."""
+    direction = 1.0 if angles[0][-1] >= angles[0][0] else -1.0
+    ordered = [direction * a for a in angles]
+    end = min(a[-1] for a in ordered)
+    reference = ordered[0][ordered[0] <= end + tolerance]
+    spacing = float(np.median(np.diff(ordered[0]))) if len(ordered[0]) > 1 else 0.0
+    together = all(a[-1] - end <= spacing + tolerance for a in ordered)
+    return [_nearest(a, reference) for a in ordered], together
+
+
+def _align_hold(angles, tolerance):
+    """(sample indices per pile, whether the piece ends together) of one hold piece: sample by
+    sample, none if the piles do not hold at the same θ_g (each at its own avalanche)."""
+    if any(abs(a[0] - angles[0][0]) > tolerance for a in angles):
+        return [np.zeros(0, dtype=int)] * len(angles), False
+    n = min(len(a) for a in angles)
+    return [np.arange(n)] * len(angles), all(len(a) == n for a in angles)
+
+
+def aligned_indices(runs, tolerance=THETA_G_TOLERANCE):
+    """Per run, the sample indices of its aligned samples (all of one length); runs[0] is the
+    reference (see align)."""
+    kept = [rotation_samples(run.series) for run in runs]
+    pieces = [split_branches(run.series["segment"][k], run.series["branch"][k])
+              for run, k in zip(runs, kept)]
+    chosen = [[] for _ in runs]
+    for number, piece in enumerate(pieces[0]):
+        if any(len(p) <= number or (p[number].segment, p[number].branch)
+               != (piece.segment, piece.branch) for p in pieces):
+            break
+        spans = [k[p[number].start:p[number].stop] for k, p in zip(kept, pieces)]
+        angles = [run.series["theta_g"][span] for run, span in zip(runs, spans)]
+        method = _align_hold if piece.branch == HOLD else _align_rotation
+        picks, together = method(angles, tolerance)
+        for out, span, pick in zip(chosen, spans, picks):
+            out.append(span[pick])
+        if not together:
+            break
+    return [np.concatenate(c) if c else np.zeros(0, dtype=int) for c in chosen]
+
+
+def reference_run(runs):
+    """Index of the alignment's reference: the first run with the fewest samples in
+    rearrangements' holds."""
+    held = [len(run) - len(rotation_samples(run.series)) for run in runs]
+    return held.index(min(held))
+
+
+def align(runs, tolerance=THETA_G_TOLERANCE):
+    """The runs, in the order given, restricted to their aligned samples (item 1 of the
+    module's text)."""
+    if not runs or min(len(run) for run in runs) == 0:
+        return [dataclasses.replace(run, series={c: v[:0] for c, v in run.series.items()})
+                for run in runs]
+    first = reference_run(runs)
+    order = [first] + [k for k in range(len(runs)) if k != first]
+    indices = dict(zip(order, aligned_indices([runs[k] for k in order], tolerance)))
+    return [dataclasses.replace(run, series={c: v[indices[k]] for c, v in run.series.items()})
+            for k, run in enumerate(runs)]
 
 
 def stack(runs, column, length):
@@ -181,8 +263,10 @@ def slide_average(theta, values, pieces, width=SLIDE_WINDOW, axial=False):
 
 def aggregate_protocol(protocol, runs, width=SLIDE_WINDOW):
     """EnsembleCurve of the runs of one protocol."""
-    length = common_length(runs)
-    first = runs[0].series
+    reference = reference_run(runs)
+    runs = align(runs)
+    length = len(runs[0])
+    first = runs[reference].series
     index = {c: first[c][:length].copy() for c in INDEX_COLUMNS if c in first}
     present = [c for c in OBSERVABLE_COLUMNS + SOLVER_COLUMNS if c in first]
     curve = EnsembleCurve(protocol=protocol, piles=[r.pile for r in runs], length=length,

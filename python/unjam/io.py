@@ -177,7 +177,7 @@ def load_ensemble(directory, include_running=False, only_complete_piles=False):
     """Load an ensemble directory, grouped by protocol.
 
     Failed runs are always left out; running (unfinished) runs are left out unless
-    include_running, since a shorter run truncates the ensemble curves (aggregate.common_length).
+    include_running, since a shorter run truncates the ensemble curves (aggregate.align).
     With only_complete_piles, so are all the runs of a pile with a run not complete
     (complete_piles), so that every row of a report counts the same piles.
     ensemble.json's protocol and pile override the run's summary.

@@ -19,7 +19,7 @@ Departure rule, per observable y (ν, ε_V, r_c) and per θ_rev:
    e_k the prediction error of pile k's fitted line (reference_branch).
 4. θ_d = the first θ_g of the final reloading from which |D| > K_NOISE σ(θ) holds for the next
    PERSIST degrees; NaN if that never happens before the first pile's avalanche (the end of
-   the piles' common θ_g, aggregate.common_length).
+   the piles' aligned samples, aggregate.align).
 θ_d ≈ θ_rev is a sharp (Kaiser-like) memory of the largest previous inclination; θ_d < θ_rev
 means the reloading already differs from the previous one (memory fading); θ_d > θ_rev that
 the response continues the reversible branch past θ_rev.
@@ -36,7 +36,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import paper  # noqa: E402
-from .aggregate import angle_statistics, common_length, describe  # noqa: E402
+from .aggregate import align, angle_statistics, describe  # noqa: E402
 from .study import mean_std_text, rotation_segments, smooth_along, write_rows  # noqa: E402
 
 OBSERVABLES = {"nu": r"$\nu$ [%]", "eps_v": r"$\varepsilon_V$ increment [$10^{-4}$]",
@@ -122,11 +122,12 @@ def departure_angle(theta, differences, errors, theta_rev, k_noise=K_NOISE, pers
 
 
 def memory_runs(ensemble):
-    """{θ_rev: (runs, previous slice, final slice)} of the memory protocols."""
+    """{θ_rev: (aligned runs, previous slice, final slice)} of the memory protocols."""
     found = {}
     for protocol, runs in ensemble.by_protocol.items():
         if not MEMORY_NAME.match(protocol) or not runs:
             continue
+        runs = align(runs)
         pair = reloading_pair(runs[0].series)
         if pair is not None:
             found[round(pair[2], 6)] = (protocol, runs, pair[0], pair[1])
@@ -149,7 +150,7 @@ def cycle_residual(series, mask):
 
 def amplitude_row(theta_rev, protocol, runs, prev, final):
     """The CSV row of one θ_rev and the mean curves D(θ_g) of each observable."""
-    length = common_length(runs)
+    length = len(runs[0])
     row = {"theta_rev": theta_rev, "protocol": protocol, "piles": len(runs)}
     curves = {}
     for column in OBSERVABLES:
@@ -180,7 +181,7 @@ def _reloading_figure(path, runs_by_rev):
     for n, rev in enumerate(revs):
         _, runs, prev, final = runs_by_rev[rev]
         color = cmap(n / max(len(revs) - 1, 1))
-        length = common_length(runs)
+        length = len(runs[0])
         for ax, column in zip(axes, OBSERVABLES):
             for part, style in ((prev, "--"), (slice(final.start, min(final.stop, length)), "-")):
                 theta = runs[0].series["theta_g"][part]

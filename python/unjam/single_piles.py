@@ -28,7 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .aggregate import aggregate_protocol, describe, wrap_axial  # noqa: E402
+from .aggregate import aggregate_protocol, align, describe, wrap_axial  # noqa: E402
 from .figures import _break_wraps  # noqa: E402
 from .study import mean_std_text, reversals, rotation_segments, smooth_along  # noqa: E402
 from .study import write_rows  # noqa: E402
@@ -123,17 +123,18 @@ def cycling_protocols(ensemble):
             if runs and reversals(runs[0].series)}
 
 
-def axial_resultant(runs, length):
-    """Per sample, the length R in [0, 1] of the mean over piles of the doubled-angle unit
-    vectors of Φ^w: 1 when all piles agree, near 0 when their axes spread over all directions
-    (then the mean direction is ill-defined and can turn fast without any pile turning)."""
-    doubled = np.deg2rad(2.0 * np.array([r.series["phi_w"][:length] for r in runs]))
+def axial_resultant(runs):
+    """Per sample of aligned runs (aggregate.align), the length R in [0, 1] of the mean over
+    piles of the doubled-angle unit vectors of Φ^w: 1 when all piles agree, near 0 when their
+    axes spread over all directions (then the mean direction is ill-defined and can turn fast
+    without any pile turning)."""
+    doubled = np.deg2rad(2.0 * np.array([r.series["phi_w"] for r in runs]))
     return np.hypot(np.nanmean(np.cos(doubled), axis=0), np.nanmean(np.sin(doubled), axis=0))
 
 
 def add_resultant(mean_rows, curve, runs):
     """Each mean-curve row gets R (axial_resultant) at the middle of its Φ^w jump."""
-    resultant = axial_resultant(runs, curve.length)
+    resultant = axial_resultant(align(runs))
     theta_g = curve.index["theta_g"]
     for row, index in zip(mean_rows, reversals(curve.index)):
         _, part = segments_around(curve.index, index)

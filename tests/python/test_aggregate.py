@@ -23,18 +23,56 @@ def make_run(pile, theta_g, **columns):
                   config_text="")
 
 
-class CommonLength(unittest.TestCase):
+def aligned_length(runs):
+    return len(aggregate.align(runs)[0])
+
+
+class Alignment(unittest.TestCase):
     def test_shortest_run(self):
         theta = np.linspace(0, 10, 101)
         runs = [make_run(0, theta), make_run(1, theta[:60]), make_run(2, theta[:80])]
-        self.assertEqual(aggregate.common_length(runs), 60)
+        self.assertEqual(aligned_length(runs), 60)
 
     def test_cut_where_theta_g_differs(self):
         # Two tilts that rotate together until sample 40, where one stops (avalanche).
         a = np.linspace(0, 10, 101)
         b = a.copy()
         b[40:] = b[39]
-        self.assertEqual(aggregate.common_length([make_run(0, a), make_run(1, b)]), 40)
+        self.assertEqual(aligned_length([make_run(0, a), make_run(1, b)]), 40)
+
+    def test_a_rearrangement_delays_only_its_pile(self):
+        # Pile 1 rotates with pile 0 (0.1° per sample) to 4.0°, holds at 4.03° for 7 samples
+        # (branch 0, a rearrangement), then resumes from 4.03° on a grid offset by 0.05° and
+        # ends at 10° as pile 0 does. Its hold samples carry the value −1, which must not
+        # reach the aligned series.
+        theta = np.round(np.arange(101) * 0.1, 12)
+        resumed = np.append(4.03 + 0.1 * np.arange(1, 61) - 0.05, 10.0)
+        held = np.concatenate([theta[:41], np.full(7, 4.03), resumed])
+        branch = np.concatenate([np.ones(41), np.zeros(7), np.ones(61)])
+        values = np.where(branch == 0, -1.0, held)
+        runs = [make_run(0, theta, nu=theta), make_run(1, held, branch=branch, nu=values)]
+        aligned = aggregate.align(runs)
+        self.assertEqual(len(aligned[0]), 101)  # both rotate to 10°: nothing is cut
+        np.testing.assert_array_equal(aligned[0].series["theta_g"], theta)
+        delay = aligned[1].series["theta_g"] - theta
+        # nearest sample: within half a sample spacing (0.05°) of the reference θ_g
+        self.assertLessEqual(np.max(np.abs(delay)), 0.05 + 1e-9)
+        self.assertTrue(np.all(aligned[1].series["nu"] >= 0.0), "a hold sample was kept")
+        np.testing.assert_array_equal(aligned[1].series["theta_g"][:41], theta[:41])
+        # the reference is the pile without a hold, whichever comes first
+        swapped = aggregate.align(runs[::-1])
+        np.testing.assert_array_equal(swapped[1].series["theta_g"], theta)
+
+    def test_a_hold_of_the_protocol_is_kept(self):
+        # rotate (segment 0) then hold (segment 1, a relaxation): all samples are aligned
+        n = 30
+        theta = np.concatenate([np.arange(11) * 0.5, np.full(n, 5.0)])
+        segment = np.concatenate([np.zeros(11), np.ones(n)])
+        branch = np.concatenate([np.ones(11), np.zeros(n)])
+        runs = [make_run(k, theta, segment=segment, branch=branch) for k in range(2)]
+        self.assertEqual(aligned_length(runs), 11 + n)
+        self.assertEqual(aggregate.rotation_samples(runs[0].series).tolist(),
+                         list(range(11 + n)))
 
 
 class MeanStd(unittest.TestCase):

@@ -168,15 +168,15 @@ class ReversalSignature(unittest.TestCase):
         def runs(*angles):
             return [Run(dir="", series={"phi_w": np.array([a])}, summary={}, config_text="")
                     for a in angles]
-        self.assertAlmostEqual(single_piles.axial_resultant(runs(45.0, -45.0), 1)[0], 0.0,
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(45.0, -45.0))[0], 0.0,
                                places=12)
-        self.assertAlmostEqual(single_piles.axial_resultant(runs(30.0, 30.0), 1)[0], 1.0,
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(30.0, 30.0))[0], 1.0,
                                places=12)
-        self.assertAlmostEqual(single_piles.axial_resultant(runs(89.0, -89.0), 1)[0],
+        self.assertAlmostEqual(single_piles.axial_resultant(runs(89.0, -89.0))[0],
                                math.cos(math.radians(2.0)), places=12)
 
     def test_study_writes_summary(self):
-        runs = [Run(dir="", series={**reversal_series(nu0=0.1 + 0.01 * k), "pile": k},
+        runs = [Run(dir="", series=reversal_series(nu0=0.1 + 0.01 * k),
                     summary={"pile": k}, config_text="") for k in range(3)]
         for r in runs:
             for column in ("stress_ratio", "z", "lambda", "c_window", "eps_v"):
