@@ -1,7 +1,7 @@
 // The convergence test of the contact solvers: LMGC90's norms of the local residual (the change
 // of local velocity an exact local solve would make), and the criteria on them. The norms are
 // computed from the impulses a solver returns (convergence_norms in nlgs.hpp is the reference;
-// the NLGS check pass and the MPRGP solver accumulate the same sums, NormSums, in problem
+// the NLGS check pass and the Anderson sweeps accumulate the same sums, NormSums, in problem
 // order). is_converged and criterion_ratio are defined in nlgs.cpp.
 #pragma once
 

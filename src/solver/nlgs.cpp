@@ -318,7 +318,8 @@ bool backward_sweep(SweepOrder order, int sweep) {
 // product by W matrix-free costs 2.7 sweeps (1.2× faster than NLGS on 5 problems); MPRGP (Dostál)
 // on the Tresca QP with s = μ R_n in an outer loop: thousands of contacts sit near a bound, so
 // nearly every CG step was cut short (expansion steps), 660 iterations and 1400 products, 7×
-// slower.
+// slower; the projected CG of Renouf and Alart (bench/pcg_prototype.py, 31 problems): 0.8 of the
+// NLGS's iterations but two products by W each, 3.5× the cost of this momentum at best.
 constexpr double kRestartRise = 1.2;
 
 template <int W>
