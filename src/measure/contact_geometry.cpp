@@ -32,13 +32,16 @@ Tensor2 moment_on(const World& w, const Contact& c, double h, bool on_a, bool on
 
 }  // namespace
 
+Tensor2 contact_moment_term(const World& w, const Contact& c, double h) {
+  return moment_on(w, c, h, true, true);
+}
+
 Tensor2 contact_moment(const World& w, double h, std::span<const std::uint8_t> mask) {
   Tensor2 m;
   for (std::size_t k = 0; k < w.contacts.size(); ++k) {
     const Contact& c = w.contacts[k];
-    if (!mask.empty() && !mask[k]) continue;
-    if (c.rn == 0 && c.rt == 0) continue;
-    m += moment_on(w, c, h, true, true);
+    if ((!mask.empty() && !mask[k]) || !carries_impulse(c)) continue;
+    m += contact_moment_term(w, c, h);
   }
   return m;
 }
@@ -47,7 +50,7 @@ Tensor2 grain_moment(const World& w, double h, std::span<const std::uint8_t> ins
   const auto n = static_cast<std::int32_t>(w.disks.size());
   Tensor2 m;
   for (const Contact& c : w.contacts) {
-    if (c.rn == 0 && c.rt == 0) continue;
+    if (!carries_impulse(c)) continue;
     m += moment_on(w, c, h, c.a < n && inside[c.a], inside[c.b]);
   }
   return m;

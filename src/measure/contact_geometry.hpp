@@ -36,6 +36,12 @@ Vec2 contact_point(const World& w, const Contact& c);
 // on b), which does not depend on where x_c is; a wall contact adds f ⊗ (x_c − x_b).
 Tensor2 contact_moment(const World& w, double h, std::span<const std::uint8_t> mask = {});
 
+// Whether contact c enters contact_moment (it carries an impulse), and its term there.
+inline bool carries_impulse(const Contact& c) {
+  return c.rn != 0 || c.rt != 0;
+}
+Tensor2 contact_moment_term(const World& w, const Contact& c, double h);
+
 // The same sum over the grains p with inside[p] != 0 only (one flag per disk): a contact of two
 // such grains adds what contact_moment adds, a contact of one of them (a wall contact, or a pair
 // across the edge of a window) only that grain's term f_p ⊗ (x_c − x_p), f_p the force on p.

@@ -4,17 +4,20 @@
 
 namespace unjam {
 
+bool enters_fabric(const World& w, const Contact& c) {
+  return is_active(c) && !is_wall_contact(w, c);
+}
+
 Tensor2 fabric_tensor(const World& w, std::span<const std::uint8_t> mask) {
   Tensor2 t;
   int n = 0;
   for (std::size_t k = 0; k < w.contacts.size(); ++k) {
     const Contact& c = w.contacts[k];
-    if ((!mask.empty() && !mask[k]) || !is_active(c) || is_wall_contact(w, c)) continue;
-    const Vec2 normal{c.nx, c.ny};
-    t += outer(normal, normal);
+    if ((!mask.empty() && !mask[k]) || !enters_fabric(w, c)) continue;
+    t += fabric_term(c);
     ++n;
   }
-  return n == 0 ? t : (1.0 / n) * t;
+  return fabric_from_sum(t, n);
 }
 
 double fabric_anisotropy(const Tensor2& t) {

@@ -51,15 +51,57 @@ NetworkSplit split_networks(const World& w, const FreeSurface& surface, const Me
   return split;
 }
 
+namespace {
+
+NetworkObservables describe_network(const Tensor2& stress, const Tensor2& fabric, Vec2 n_s) {
+  NetworkObservables o;
+  o.stress = stress;
+  o.surface = surface_stress(stress, n_s);
+  o.fabric = fabric;
+  o.anisotropy = fabric_anisotropy(fabric);
+  o.fabric_deg = fabric_direction(fabric, n_s);
+  return o;
+}
+
+// One network's sums of contact_moment and fabric_tensor.
+struct NetworkSums {
+  Tensor2 moment, fabric;
+  int fabric_contacts = 0;
+
+  void add(const Tensor2& moment_term, const Tensor2* fabric_term) {
+    moment += moment_term;
+    if (fabric_term == nullptr) return;
+    fabric += *fabric_term;
+    ++fabric_contacts;
+  }
+  NetworkObservables observables(double volume, Vec2 n_s) const {
+    return describe_network(stress_from_moment(moment, volume),
+                            fabric_from_sum(fabric, fabric_contacts), n_s);
+  }
+};
+
+}  // namespace
+
 NetworkObservables network_observables(const World& w, double h, double volume, Vec2 n_s,
                                        std::span<const std::uint8_t> mask) {
-  NetworkObservables o;
-  o.stress = love_weber_stress(w, h, volume, mask);
-  o.surface = surface_stress(o.stress, n_s);
-  o.fabric = fabric_tensor(w, mask);
-  o.anisotropy = fabric_anisotropy(o.fabric);
-  o.fabric_deg = fabric_direction(o.fabric, n_s);
-  return o;
+  return describe_network(love_weber_stress(w, h, volume, mask), fabric_tensor(w, mask), n_s);
+}
+
+PileNetworks pile_networks(const World& w, double h, double volume, Vec2 n_s,
+                           const NetworkSplit& split) {
+  NetworkSums all, strong, weak;
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    const Contact& c = w.contacts[k];
+    if (!carries_impulse(c)) continue;  // then it is not active either: in no sum
+    const Tensor2 moment = contact_moment_term(w, c, h);
+    const Tensor2 fabric = fabric_term(c);
+    const Tensor2* in_fabric = enters_fabric(w, c) ? &fabric : nullptr;
+    all.add(moment, in_fabric);
+    if (split.strong[k]) strong.add(moment, in_fabric);
+    if (split.weak[k]) weak.add(moment, in_fabric);
+  }
+  return {all.observables(volume, n_s), strong.observables(volume, n_s),
+          weak.observables(volume, n_s)};
 }
 
 }  // namespace unjam

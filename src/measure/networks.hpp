@@ -40,4 +40,13 @@ struct NetworkObservables {
 NetworkObservables network_observables(const World& world, double h, double volume, Vec2 n_s,
                                        std::span<const std::uint8_t> mask = {});
 
+// The whole pile's and its two networks' observables in one pass over the contacts (a sample
+// row's). Each is network_observables of its mask bit for bit: every sum is accumulated in
+// contact order, term by term as contact_moment and fabric_tensor add them.
+struct PileNetworks {
+  NetworkObservables all, strong, weak;
+};
+PileNetworks pile_networks(const World& world, double h, double volume, Vec2 n_s,
+                           const NetworkSplit& split);
+
 }  // namespace unjam

@@ -54,8 +54,9 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
   const FreeSurface surface = free_surface(w.disks, w.box, s);
   const Vec2 n_s = surface_normal(surface);
   const double volume = pile_volume(surface, w.box);
-  const NetworkObservables all = network_observables(w, h, volume, n_s);
   const NetworkSplit split = split_networks(w, surface, s);
+  const PileNetworks networks = pile_networks(w, h, volume, n_s, split);
+  const NetworkObservables& all = networks.all;
   const Rect window =
       ref.window.empty() ? interior_window(surface, w.box, w.disks.mean_diameter(), s) : ref.window;
   ColumnRow row(ColumnKind::observable);
@@ -82,8 +83,8 @@ std::vector<double> measure_sample(const World& w, double h, const MeasureSettin
   row.put("lambda", all.anisotropy);
   row.put("phi", all.fabric_deg);
   row.put("strong_fraction", split.strong_fraction);
-  put_network(row, network_observables(w, h, volume, n_s, split.strong), "_s");
-  put_network(row, network_observables(w, h, volume, n_s, split.weak), "_w");
+  put_network(row, networks.strong, "_s");
+  put_network(row, networks.weak, "_w");
   row.put("volume", volume);
   row.put("eps_v", volumetric_strain(volume, ref.volume0));
   row.put("c_window", solid_fraction(w.disks, window));

@@ -4,16 +4,19 @@
 
 namespace unjam {
 
+Tensor2 stress_from_moment(const Tensor2& moment, double volume) {
+  if (volume <= 0) return {};
+  return (-1.0 / volume) * symmetric_part(moment);
+}
+
 Tensor2 love_weber_stress(const World& w, double h, double volume,
                           std::span<const std::uint8_t> mask) {
-  if (volume <= 0) return {};
-  return (-1.0 / volume) * symmetric_part(contact_moment(w, h, mask));
+  return stress_from_moment(contact_moment(w, h, mask), volume);
 }
 
 Tensor2 grain_stress(const World& w, double h, double volume,
                      std::span<const std::uint8_t> inside) {
-  if (volume <= 0) return {};
-  return (-1.0 / volume) * symmetric_part(grain_moment(w, h, inside));
+  return stress_from_moment(grain_moment(w, h, inside), volume);
 }
 
 SurfaceStress surface_stress(const Tensor2& sigma, Vec2 n_s) {

@@ -17,6 +17,8 @@ namespace unjam {
 // σ over the contacts with mask[k] != 0 (all when empty) [Pa]; volume V [m²].
 Tensor2 love_weber_stress(const World& world, double h, double volume,
                           std::span<const std::uint8_t> mask = {});
+// σ from its moment sum (contact_moment or grain_moment) and V [m²]; zero when V ≤ 0.
+Tensor2 stress_from_moment(const Tensor2& moment, double volume);
 
 // σ of a representative volume: the grains p with inside[p] != 0 (one flag per disk), each
 // with all its contacts, over their region's area V [m²] (docs/observables.md, window stress):

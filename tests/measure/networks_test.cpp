@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "contact_geometry.hpp"
 #include "measure_scenes.hpp"
@@ -71,6 +72,45 @@ TEST(Networks, StrongAndWeakStressesAddUpToTheTotal) {
   EXPECT_NEAR(strong.stress.xy + weak.stress.xy, all.stress.xy, 1e-12 * scale);
   // The strong network carries 3/4 of each depth's load: (1.5)/(1.5 + 0.5) per pair.
   EXPECT_GT(strong.stress.yy, 0.7 * all.stress.yy);
+}
+
+void expect_same_bits(const NetworkObservables& a, const NetworkObservables& b) {
+  for (auto [x, y] : {std::pair{a.stress.xx, b.stress.xx},
+                      {a.stress.xy, b.stress.xy},
+                      {a.stress.yx, b.stress.yx},
+                      {a.stress.yy, b.stress.yy},
+                      {a.fabric.xx, b.fabric.xx},
+                      {a.fabric.xy, b.fabric.xy},
+                      {a.fabric.yy, b.fabric.yy},
+                      {a.surface.ratio, b.surface.ratio},
+                      {a.surface.psi_deg, b.surface.psi_deg},
+                      {a.anisotropy, b.anisotropy},
+                      {a.fabric_deg, b.fabric_deg}})
+    EXPECT_EQ(x, y);
+}
+
+// The one pass of a sample row gives what network_observables gives for each mask, exactly
+// (the same terms summed in the same order). The scene has every kind of contact: strong and
+// weak ones, wall contacts (in the stress, not in the fabric), an open one, and one with R_n = 0
+// but R_t ≠ 0 (in the whole pile's moment only).
+TEST(Networks, OnePassGivesEachNetworkBitForBit) {
+  World w = graded_lattice();
+  for (int i = 0; i < 20; ++i)
+    w.contacts.push_back(test::wall_contact(w, Wall::bottom, i, 3e-6 + 1e-7 * i, 1e-7));
+  w.contacts.push_back(test::wall_contact(w, Wall::left, 0, 2e-6));
+  w.contacts[7].rn = w.contacts[7].rt = 0.0;
+  w.contacts[9].rn = 0.0;
+  const MeasureSettings s;
+  const FreeSurface surface = free_surface(w.disks, w.box, s);
+  const NetworkSplit split = split_networks(w, surface, s);
+  const double volume = pile_volume(surface, w.box);
+  const Vec2 n_s = surface_normal(surface);
+  const PileNetworks one_pass = pile_networks(w, test::kH, volume, n_s, split);
+  expect_same_bits(one_pass.all, network_observables(w, test::kH, volume, n_s));
+  expect_same_bits(one_pass.strong, network_observables(w, test::kH, volume, n_s, split.strong));
+  expect_same_bits(one_pass.weak, network_observables(w, test::kH, volume, n_s, split.weak));
+  EXPECT_GT(one_pass.strong.stress.yy, 0.0);  // the networks are not empty
+  EXPECT_GT(one_pass.weak.stress.yy, 0.0);
 }
 
 }  // namespace
