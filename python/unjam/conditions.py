@@ -221,20 +221,25 @@ MEASURED = [
      "−ε_V + 0.001 ± 0.001 relative)"),
     (("compaction rate dε_V/dt, θ_rev = 10°",),
      "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
-     "run (18 s), and −ε_V per cycle does not depend on the tilt rate; the paper's own −2e-5 "
-     "1/s and 1e-3 of densification imply 50 s of compaction where its two cycles at 5°/s take "
-     "16 s: its slope is read over part of the run, it does not say which"),
+     "run (18 s), and −ε_V per cycle does not depend on the tilt rate; ours at θ_rev = 18° is "
+     "3.4 times ours at 10°, as the paper's 7e-5 is 3.5 times its 2e-5 1/s, and both of ours "
+     "are about 6 times the paper's (50 piles, docs/results/paper/cycle18_compaction.py): one "
+     "factor common to both amplitudes, not explained"),
     (("compaction rate dε_V/dt, θ_rev = 18°",),
      "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
-     "run (32 s), and −ε_V per cycle does not depend on the tilt rate; the paper's −7e-5 1/s "
-     "over its 29 s of cycles is 2e-3 of densification, so the rate is ours because the "
-     "densification is (its row)"),
+     "run (32 s), and −ε_V per cycle does not depend on the tilt rate; ours is 3.4 times ours "
+     "at θ_rev = 10°, as the paper's 7e-5 is 3.5 times its 2e-5 1/s, and both of ours are about "
+     "6 times the paper's (50 piles, docs/results/paper/cycle18_compaction.py): one factor "
+     "common to both amplitudes, not explained"),
     (("densification −ε_V after the cycles, θ_rev = 18°", "variation of Z, θ_rev = 18°"),
-     "measured (docs/results/paper/cycle18_compaction.py, 20 piles): the bulk compacts (the "
+     "measured (docs/results/paper/cycle18_compaction.py, 50 piles): the bulk compacts (the "
      "interior window's C rises by −ε_V + 0.001), all of it while |θ| ≤ 15° between the "
-     "reversals (the passes beyond 15° dilate by +0.0015), and per pile −ε_V goes only loosely "
-     "with the largest E_k of the rearrangements near ±18° (r = 0.44) and with the range of Z "
-     "(r = 0.39); why it is ten times the paper's is not explained"),
+     "reversals (the passes beyond 15° dilate by +0.0014); against the paper's own rates "
+     "(7e-5 and 2e-5 1/s over our runs' 32 and 18 s: −ε_V 2.3e-3 at 18°, 3.6e-4 at 10°, where "
+     "its text says 1e-3 for both) ours is about 6 times the paper's at both amplitudes, and "
+     "our compaction rate at 18° is 3.4 times that at 10° (the paper's 3.5); per pile −ε_V "
+     "goes only loosely with the largest E_k of the rearrangements near ±18° (r = 0.31) and "
+     "with the range of Z (r = 0.37); the common factor of about 6 is not explained"),
     (("maximal inertial number I_max",),
      "measured (docs/results/inertial): not the definition; on the first loading of 3 piles "
      "with a snapshot every 100 steps, the paper's coherent shear rate (the grains' "
