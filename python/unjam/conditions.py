@@ -224,13 +224,16 @@ MEASURED = [
      "run (18 s), and −ε_V per cycle does not depend on the tilt rate; ours at θ_rev = 18° is "
      "3.4 times ours at 10°, as the paper's 7e-5 is 3.5 times its 2e-5 1/s, and both of ours "
      "are about 6 times the paper's (50 piles, docs/results/paper/cycle18_compaction.py): one "
-     "factor common to both amplitudes, not explained"),
+     "factor common to both amplitudes, which the preparation moves more than that "
+     "(docs/results/compaction: on 8 piles, 0.4 times the paper's rate when deposited at fall "
+     "friction 0.2, with the paper's Z, and 19 times at 1.0, near its C)"),
     (("compaction rate dε_V/dt, θ_rev = 18°",),
      "measured (docs/results/rates): ours is the least-squares slope of ε_V(t) over the whole "
      "run (32 s), and −ε_V per cycle does not depend on the tilt rate; ours is 3.4 times ours "
      "at θ_rev = 10°, as the paper's 7e-5 is 3.5 times its 2e-5 1/s, and both of ours are about "
      "6 times the paper's (50 piles, docs/results/paper/cycle18_compaction.py): one factor "
-     "common to both amplitudes, not explained"),
+     "common to both amplitudes, which the preparation moves more than that "
+     "(docs/results/compaction: at θ_rev = 10° on 8 piles, 0.4 to 19 times the paper's rate)"),
     (("densification −ε_V after the cycles, θ_rev = 18°", "variation of Z, θ_rev = 18°"),
      "measured (docs/results/paper/cycle18_compaction.py, 50 piles): the bulk compacts (the "
      "interior window's C rises by −ε_V + 0.001), all of it while |θ| ≤ 15° between the "
@@ -239,7 +242,9 @@ MEASURED = [
      "its text says 1e-3 for both) ours is about 6 times the paper's at both amplitudes, and "
      "our compaction rate at 18° is 3.4 times that at 10° (the paper's 3.5); per pile −ε_V "
      "goes only loosely with the largest E_k of the rearrangements near ±18° (r = 0.31) and "
-     "with the range of Z (r = 0.37); the common factor of about 6 is not explained"),
+     "with the range of Z (r = 0.37); the common factor of about 6 is within what the "
+     "preparation alone moves (docs/results/compaction: at θ_rev = 10°, −ε_V 0.0002 to 0.0069 "
+     "over 0.022 of initial C)"),
     (("maximal inertial number I_max",),
      "measured (docs/results/inertial): not the definition; on the first loading of 3 piles "
      "with a snapshot every 100 steps, the paper's coherent shear rate (the grains' "
