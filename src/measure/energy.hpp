@@ -7,5 +7,9 @@
 namespace unjam {
 
 double kinetic_energy_per_grain(const Disks& disks, double gravity);
+// The unit m̄ g d̄ [J/m]: fixed by a run's disks, so a caller that needs E_k every step computes
+// it once and passes it to kinetic_energy_in_unit (the same bits as kinetic_energy_per_grain).
+double grain_energy_unit(const Disks& disks, double gravity);
+double kinetic_energy_in_unit(const Disks& disks, double unit);
 
 }  // namespace unjam

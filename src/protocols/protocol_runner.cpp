@@ -44,7 +44,8 @@ bool ProtocolRunner::prepare_step(World& world) {
 void ProtocolRunner::after_step(const World& world) {
   if (state_.done || state_.segment_step < 0) return;
   const Segment& seg = segments_[state_.segment];
-  const double ek = kinetic_energy_per_grain(world.disks, world.gravity);
+  if (energy_unit_ == 0.0) energy_unit_ = grain_energy_unit(world.disks, world.gravity);
+  const double ek = kinetic_energy_in_unit(world.disks, energy_unit_);
   if (seg.kind == SegmentKind::settle) {
     state_.calm_steps = ek < detector_.settle_energy ? state_.calm_steps + 1 : 0;
     state_.at_rest = state_.calm_steps >= detector_.settle_steps;

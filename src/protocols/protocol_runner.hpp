@@ -83,6 +83,7 @@ class ProtocolRunner {
   DetectorSettings detector_;
   MeasureSettings measure_;
   ProtocolState state_;
+  double energy_unit_ = 0.0;  // m̄ g d̄ of the world's disks, computed at the first step
 };
 
 }  // namespace unjam

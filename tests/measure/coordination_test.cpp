@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "contact_geometry.hpp"
 #include "measure_scenes.hpp"
 #include "static_scenes.hpp"
 
@@ -25,6 +30,59 @@ TEST(Coordination, RattlersAreRemovedUntilNoneIsLeft) {
   w.contacts.push_back(test::pair_contact(w, 0, 2, 0.0));  // inactive
   EXPECT_DOUBLE_EQ(coordination_number(w), 14.0 / 6.0);
   EXPECT_DOUBLE_EQ(coordination_number_without_rattlers(w), 10.0 / 4.0);
+}
+
+// The rattler-free Z by its definition, written out independently: full passes that each drop
+// every grain left with fewer than two contacts, until a pass drops none.
+double z_by_repeated_passes(const World& w) {
+  std::vector<std::uint8_t> kept(w.disks.size(), 1);
+  std::vector<int> degree;
+  for (bool dropped = true; dropped;) {
+    degree.assign(w.disks.size(), 0);
+    for (const Contact& c : w.contacts) {
+      const bool wall = is_wall_contact(w, c);
+      if (!is_active(c) || !kept[c.b] || (!wall && !kept[c.a])) continue;
+      ++degree[c.b];
+      if (!wall) ++degree[c.a];
+    }
+    dropped = false;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      if (!kept[i] || degree[i] >= 2) continue;
+      kept[i] = 0;
+      dropped = true;
+    }
+  }
+  long ends = 0, grains = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (!kept[i]) continue;
+    ends += degree[i];
+    ++grains;
+  }
+  return grains == 0 ? 0.0 : static_cast<double>(ends) / static_cast<double>(grains);
+}
+
+// Sparse random contact graphs (mean degree 1.5–3.5, a third of the grains on the floor, some
+// contacts inactive), where peeling goes many grains deep: the 2-core is unique, so the queue
+// must keep exactly the grains the repeated passes keep and give the same bits.
+TEST(Coordination, PeelingKeepsTheSameGrainsAsRepeatedPasses) {
+  std::mt19937_64 gen(7);
+  World w = test::square_lattice(20, 10, kD, 0.0);
+  const int n = static_cast<int>(w.disks.size());
+  int cores = 0;
+  for (int graph = 0; graph < 40; ++graph) {
+    w.contacts.clear();
+    const int pairs = n * (3 + graph % 5) / 4;
+    for (int k = 0; k < pairs; ++k) {
+      const int a = static_cast<int>(gen() % n), b = static_cast<int>(gen() % n);
+      if (a != b) w.contacts.push_back(test::pair_contact(w, a, b, gen() % 5 ? 1e-6 : 0.0));
+    }
+    for (int i = 0; i < n; i += 3)
+      w.contacts.push_back(test::wall_contact(w, Wall::bottom, i, 1e-6));
+    const double reference = z_by_repeated_passes(w);
+    cores += reference > 0.0;
+    EXPECT_EQ(coordination_number_without_rattlers(w), reference) << "graph " << graph;
+  }
+  EXPECT_GT(cores, 20);  // most graphs keep a non-empty core: the comparison is not 0 = 0
 }
 
 // In force balance the walls carry the weight: Σ_walls F = −Σ (forces on grains by walls)
