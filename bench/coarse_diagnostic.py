@@ -6,8 +6,8 @@ contact problems (issue 8), not a solver of the engine.
 
 For each dump (bench/hard_problems, read by pcg_prototype.Problem): plain NLGS sweeps in problem
 order (pcg_prototype.nlgs_path) from the warm start, the impulses x_k kept after k sweeps, run
-on until the criterion holds to TIGHT (a tenth of the engine's tolerance; a hundredth was not
-reached in 20 000 sweeps on a load step NLGS solves in 100): x*. The error
+on until the criterion holds to TIGHT (a tenth of the engine's tolerance; with a hundredth, a
+load step NLGS solves in 100 sweeps ran about to the 20 000-sweep cap): x*. The error
 e_k = x_k − x* in the energy norm ‖e‖²_W = eᵀWe (the kinetic energy of the velocity error; W's
 null space, the self-balanced impulses, costs nothing there, as it costs the criterion little).
 
