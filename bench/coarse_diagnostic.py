@@ -51,26 +51,11 @@ HOPS = (1, 2, 3)
 def nlgs_path(p, keep=KEEP, tight=TIGHT, max_sweeps=6000, check_every=10):
     """({k: x_k}, sweeps to the criterion, sweeps to `tight`, x*) of plain NLGS sweeps."""
     W = p.W.tocsr()
-    indptr, indices, data = W.indptr, W.indices, W.data
     x = p.project(p.x0.copy())
     u = W @ x + p.q
-    m, inv_d, mu = p.m, p.inv_d, p.mu
     kept, converged = {}, -1
     for sweep in range(1, max_sweeps + 1):
-        for k in range(m):
-            rn_t = x[k] - u[k] * inv_d[k]
-            rt_t = x[m + k] - u[m + k] * inv_d[m + k]
-            if rn_t <= 0:
-                rn, rt = 0.0, 0.0
-            else:
-                lim = mu[k] * rn_t
-                rn, rt = rn_t, (rt_t if abs(rt_t) <= lim else np.copysign(lim, rt_t))
-            for row, new in ((k, rn), (m + k, rt)):
-                delta = new - x[row]
-                if delta != 0.0:
-                    x[row] = new
-                    lo, hi = indptr[row], indptr[row + 1]
-                    u[indices[lo:hi]] += data[lo:hi] * delta
+        pp.sweep(p, W, x, u)
         if sweep in keep:
             kept[sweep] = x.copy()
         if sweep % check_every == 0:

@@ -126,34 +126,37 @@ class Problem:
         return max(abs(mean_dvor), quad_dv, quad_dvr, maxm_dv / MAX_BOUND, maxm_dvr / MAX_BOUND)
 
 
+def sweep(p, W, x, u):
+    """One plain NLGS sweep in problem order, in place: x the impulses, u = W x + q kept."""
+    indptr, indices, data = W.indptr, W.indices, W.data
+    m, inv_d, mu = p.m, p.inv_d, p.mu
+    for k in range(m):
+        rn_t = x[k] - u[k] * inv_d[k]
+        rt_t = x[m + k] - u[m + k] * inv_d[m + k]
+        if rn_t <= 0:
+            rn, rt = 0.0, 0.0
+        else:
+            lim = mu[k] * rn_t
+            rn, rt = rn_t, (rt_t if abs(rt_t) <= lim else np.copysign(lim, rt_t))
+        for row, new in ((k, rn), (m + k, rt)):
+            delta = new - x[row]
+            if delta != 0.0:
+                x[row] = new
+                lo, hi = indptr[row], indptr[row + 1]
+                u[indices[lo:hi]] += data[lo:hi] * delta
+
+
 def nlgs(p, max_sweeps=10000, check_every=10):
     """Plain NLGS sweeps in problem order, a check every `check_every`: sweeps to converge."""
     W = p.W.tocsr()
-    indptr, indices, data = W.indptr, W.indices, W.data
     x = p.project(p.x0.copy())
     u = W @ x + p.q
-    m, inv_d, mu = p.m, p.inv_d, p.mu
-    for sweep in range(1, max_sweeps + 1):
-        for k in range(m):
-            un = u[k]
-            ut = u[m + k]
-            rn_t = x[k] - un * inv_d[k]
-            rt_t = x[m + k] - ut * inv_d[m + k]
-            if rn_t <= 0:
-                rn, rt = 0.0, 0.0
-            else:
-                lim = mu[k] * rn_t
-                rn, rt = rn_t, (rt_t if abs(rt_t) <= lim else np.copysign(lim, rt_t))
-            for row, new in ((k, rn), (m + k, rt)):
-                delta = new - x[row]
-                if delta != 0.0:
-                    x[row] = new
-                    lo, hi = indptr[row], indptr[row + 1]
-                    u[indices[lo:hi]] += data[lo:hi] * delta
-        if sweep % check_every == 0:
+    for n in range(1, max_sweeps + 1):
+        sweep(p, W, x, u)
+        if n % check_every == 0:
             u = W @ x + p.q
             if p.ratio(x, u) < 1.0:
-                return sweep
+                return n
     return -1
 
 
