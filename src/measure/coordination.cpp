@@ -1,6 +1,5 @@
 #include "coordination.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
