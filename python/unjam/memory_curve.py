@@ -20,6 +20,10 @@ Departure rule, per observable y (ν, ε_V, r_c) and per θ_rev:
 4. θ_d = the first θ_g of the final reloading from which |D| > K_NOISE σ(θ) holds for the next
    PERSIST degrees; NaN if that never happens before the first pile's avalanche (the end of
    the piles' aligned samples, aggregate.align).
+5. Its spread over the ensemble: steps 2–4 repeated on BOOTSTRAP resamples of the K piles
+   (drawn with replacement, seeded: the same numbers every time); the 16th and 84th
+   percentiles of θ_d (a resample without a departure counts as beyond the avalanche, +∞) and
+   the fraction of resamples that find one.
 θ_d ≈ θ_rev is a sharp (Kaiser-like) memory of the largest previous inclination; θ_d < θ_rev
 means the reloading already differs from the previous one (memory fading); θ_d > θ_rev that
 the response continues the reversible branch past θ_rev.
@@ -48,6 +52,7 @@ EXTEND_FIT = 2.0  # the reference's continuation is fitted to its last EXTEND_FI
 OFFSET_WINDOW = 0.25  # increments of cumulative observables from their first 0.25° [°]
 K_NOISE = 3.0  # departure: |D| > K_NOISE σ ...
 PERSIST = 1.0  # ... over PERSIST degrees (longer than most bursts of ν, 0.2–1°)
+BOOTSTRAP = 400  # resamples of the piles for θ_d's spread (its percentiles to ~0.1°)
 MEMORY_NAME = re.compile(r"^memory")
 
 
@@ -121,6 +126,27 @@ def departure_angle(theta, differences, errors, theta_rev, k_noise=K_NOISE, pers
     return math.nan, sigma
 
 
+def departure_spread(theta, differences, errors, theta_rev, resamples=BOOTSTRAP):
+    """(16th, 84th percentile of θ_d, fraction of resamples with a departure) over bootstrap
+    resamples of the piles (rows); a resample without a departure counts as +∞, one with
+    fewer than 2 distinct piles (no spread to estimate σ from) is drawn again."""
+    d = np.asarray(differences, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    k = d.shape[0]
+    if k < 2:
+        return math.nan, math.nan, math.nan
+    rng = np.random.default_rng(0)
+    found = []
+    while len(found) < resamples:
+        pick = rng.integers(0, k, size=k)
+        if np.unique(pick).size < 2:
+            continue
+        found.append(departure_angle(theta, d[pick], e[pick], theta_rev)[0])
+    found = np.nan_to_num(np.array(found), nan=math.inf)
+    lo, hi = np.quantile(found, [0.16, 0.84], method="inverted_cdf")
+    return float(lo), float(hi), float(np.mean(np.isfinite(found)))
+
+
 def memory_runs(ensemble):
     """{θ_rev: (aligned runs, previous slice, final slice)} of the memory protocols."""
     found = {}
@@ -157,8 +183,12 @@ def amplitude_row(theta_rev, protocol, runs, prev, final):
         pairs = [branch_difference(r.series, column, prev, final, length) for r in runs]
         theta = pairs[0][0]
         differences = np.array([p[1] for p in pairs])
-        theta_d, sigma = departure_angle(theta, differences, [p[2] for p in pairs], theta_rev)
+        errors = [p[2] for p in pairs]
+        theta_d, sigma = departure_angle(theta, differences, errors, theta_rev)
+        lo, hi, fraction = departure_spread(theta, differences, errors, theta_rev)
         row[f"theta_d_{column}"] = theta_d
+        row[f"theta_d_{column}_p16"], row[f"theta_d_{column}_p84"] = lo, hi
+        row[f"theta_d_{column}_found"] = fraction
         row[f"noise_{column}"] = sigma
         curves[column] = (theta, np.nanmean(differences, axis=0), sigma)
     masks = [cycles_mask(r.series, final) for r in runs]
@@ -208,9 +238,15 @@ def _summary_figure(path, rows, tilt):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.4))
     revs = np.array([r["theta_rev"] for r in rows])
     ax = axes[0]
-    for column, marker, size in zip(OBSERVABLES, "osD", (10, 7, 4)):
-        ax.plot(revs, [r[f"theta_d_{column}"] for r in rows], marker, label=column,
-                fillstyle="none", markersize=size)
+    top = max(r["theta_a_mean"] for r in rows)
+    for n, (column, marker, size) in enumerate(zip(OBSERVABLES, "osD", (10, 7, 4))):
+        x = revs + 0.15 * (n - 1)
+        line, = ax.plot(x, [r[f"theta_d_{column}"] for r in rows], marker, label=column,
+                        fillstyle="none", markersize=size)
+        # the bootstrap 16–84 % interval; "no departure" (+∞) drawn up to the avalanche
+        ax.vlines(x, [min(r[f"theta_d_{column}_p16"], top) for r in rows],
+                  [min(r[f"theta_d_{column}_p84"], top) for r in rows], color=line.get_color(),
+                  linewidth=0.8)
     ax.plot(revs, revs, "k:", label=r"$\theta_d = \theta_{rev}$")
     ax.set_xlabel(r"$\theta_{rev}$ [°]")
     ax.set_ylabel(r"departure angle $\theta_d$ [°]")
@@ -258,8 +294,9 @@ def run_study(ensembles, out):
     _reloading_figure(os.path.join(out, "memory_reloading.png"), runs_by_rev)
     lines = [f"tilt θ_a: {tilt.mean:.2f} ± {tilt.std:.2f}° (n = {tilt.n})"]
     for r in rows:
-        lines.append(f"θ_rev {r['theta_rev']:4g}°: θ_d ν {r['theta_d_nu']:6.2f}, ε_V "
-                     f"{r['theta_d_eps_v']:6.2f}, r_c {r['theta_d_rc']:6.2f}°; θ_a "
+        spans = ", ".join(f"{c} {r[f'theta_d_{c}']:6.2f} [{r[f'theta_d_{c}_p16']:.1f}, "
+                          f"{r[f'theta_d_{c}_p84']:.1f}]" for c in OBSERVABLES)
+        lines.append(f"θ_rev {r['theta_rev']:4g}°: θ_d {spans}°; θ_a "
                      f"{r['theta_a_mean']:.2f} ± {r['theta_a_std']:.2f}°; res "
                      f"{100 * r['residual_mean']:.2f} %; Λ {r['lambda_mean_mean']:.4f} "
                      f"(max {r['lambda_max_mean']:.4f}); piles {r['piles']}")

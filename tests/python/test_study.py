@@ -104,6 +104,39 @@ class Departure(unittest.TestCase):
         expected = math.sqrt(2) * 1e-3 / math.sqrt(51) / 2
         self.assertAlmostEqual(sigma, expected, delta=0.2 * expected)
 
+    def spread(self, runs, theta_rev):
+        prev, final, _ = memory_curve.reloading_pair(runs[0].series)
+        pairs = [memory_curve.branch_difference(r.series, "nu", prev, final, len(r))
+                 for r in runs]
+        return memory_curve.departure_spread(pairs[0][0], np.array([p[1] for p in pairs]),
+                                             [p[2] for p in pairs], theta_rev, resamples=100)
+
+    def test_spread_of_a_common_step_is_narrow(self):
+        # Every pile steps at 7°: every resample finds it where the full ensemble does
+        # (test_step_before_theta_rev), so both percentiles within its 0.02° and all found.
+        lo, hi, found = self.spread(self.runs(theta_rev=10.0, departure=7.0, height=0.05,
+                                              noise=1e-3), 10.0)
+        self.assertEqual(found, 1.0)
+        for p in (lo, hi):
+            self.assertAlmostEqual(p, 7.0 - memory_curve.SMOOTH / 2, delta=0.02)
+
+    def test_spread_of_one_pile_departing(self):
+        # One pile of 8 steps at 14° (height 0.05), beyond θ_rev = 10° so that it does not
+        # enter σ (pooled below θ_rev); the branch is linear so its continuation is exact.
+        # A resample with that pile has a mean step ≥ 0.05/8 ≫ 3σ (σ ≈ 1e-4, as in
+        # test_no_departure with 8 piles, plus the continuation's error) and finds
+        # 14° − SMOOTH/2; one without it (probability (7/8)^8 = 34 %) finds none (+∞).
+        # So: found = 1 − (7/8)^8 = 0.656 within 3 binomial std of 100 draws (0.14), the
+        # 16th percentile at the step, the 84th +∞.
+        runs = [Run(dir="", series=memory_series(pile=k, theta_rev=10.0,
+                                                 departure=14.0 if k == 0 else 99.0,
+                                                 height=0.05, noise=1e-3, linear=2e-3),
+                    summary={}, config_text="") for k in range(8)]
+        lo, hi, found = self.spread(runs, 10.0)
+        self.assertAlmostEqual(found, 1 - (7 / 8) ** 8, delta=0.14)
+        self.assertAlmostEqual(lo, 14.0 - memory_curve.SMOOTH / 2, delta=0.03)
+        self.assertTrue(math.isinf(hi))
+
     def test_cumulative_offset_ignored(self):
         # ε_V shifted by a constant on the final reloading (compaction of a cycle) does not
         # count as a departure: cumulative columns are compared as increments
