@@ -48,7 +48,11 @@ class Run:
 
     @property
     def status(self):
-        return self.summary.get("status", "")
+        """summary.json's status; "unfinished" for a run with samples but no summary.json,
+        which the engine writes when a run completes (running or interrupted)."""
+        if "status" in self.summary:
+            return self.summary["status"]
+        return "unfinished" if self.series else ""
 
     def __len__(self):
         return len(next(iter(self.series.values()))) if self.series else 0
@@ -176,8 +180,9 @@ def complete_piles(directory):
 def load_ensemble(directory, include_running=False, only_complete_piles=False):
     """Load an ensemble directory, grouped by protocol.
 
-    Failed runs are always left out; running (unfinished) runs are left out unless
-    include_running, since a shorter run truncates the ensemble curves (aggregate.align).
+    Failed runs are always left out; unfinished runs (running or interrupted, Run.status)
+    are left out unless include_running, since a shorter run truncates the ensemble curves
+    (aggregate.align).
     With only_complete_piles, so are all the runs of a pile with a run not complete
     (complete_piles), so that every row of a report counts the same piles.
     ensemble.json's protocol and pile override the run's summary.
@@ -192,7 +197,7 @@ def load_ensemble(directory, include_running=False, only_complete_piles=False):
         for key in ("name", "pile", "protocol"):
             if key in entry:
                 run.summary[key] = entry[key]
-        allowed = ("complete", "running") if include_running else ("complete",)
+        allowed = ("complete", "unfinished") if include_running else ("complete",)
         if run.status not in allowed:
             skipped.append((run.name, f"status {run.status or 'missing'}"))
         elif len(run) == 0:

@@ -40,10 +40,11 @@ SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a qua
 PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual")
 
 
-def per_cycle(series):
-    """{column: array over cycles 1..M} and the cycle numbers (module docstring)."""
+def per_cycle(series, finished=True):
+    """{column: array over cycles 1..M} and the cycle numbers (module docstring); the last
+    cycle of an unfinished run (not `finished`) is left out: it may be partial."""
     cycle = np.asarray(series["cycle"])
-    numbers = np.arange(1, int(np.nanmax(cycle)) + 1)
+    numbers = np.arange(1, int(np.nanmax(cycle)) + (1 if finished else 0))
     a = paper.stress_ratio_slope(series)
     out = {name: np.full(numbers.size, np.nan) for name in PER_CYCLE}
     for k, n in enumerate(numbers):
@@ -163,7 +164,7 @@ def _figure(path, protocol, n, means, stds, fits):
 def run_study(ensembles, out):
     lines, cycle_rows, fit_rows = [], [], []
     for protocol, runs in long_protocols(ensembles[0]).items():
-        tables = [per_cycle(run.series) for run in runs]
+        tables = [per_cycle(run.series, run.status == "complete") for run in runs]
         count = min(len(t[0]) for t in tables)
         n = tables[0][0][:count]
         means, stds = {}, {}

@@ -99,13 +99,16 @@ def main(argv=None):
     parser.add_argument("dirs", nargs="+",
                         help="ensemble directories (piles, rates: one or more)")
     parser.add_argument("-o", "--output", help="output directory (default DIR/study-NAME)")
+    parser.add_argument("--include-running", action="store_true",
+                        help="also use unfinished runs, their samples so far (they truncate "
+                             "the curves; long: their last, partial cycle is left out)")
     args = parser.parse_args(argv)
     for d in args.dirs:
         if not os.path.isdir(d):
             parser.error(f"{d} is not a directory")
     if args.study not in ("piles", "rates") and len(args.dirs) != 1:
         parser.error(f"{args.study} takes one ensemble directory")
-    ensembles = [io.load_ensemble(d) for d in args.dirs]
+    ensembles = [io.load_ensemble(d, include_running=args.include_running) for d in args.dirs]
     out = output_dir(args, args.study)
     for line in studies[args.study](ensembles, out):
         print(line)

@@ -40,8 +40,9 @@ def write_ensemble(root, piles=2, seconds=(1800.0, 900.0)):
                 f.write(QUICK_CONFIG)
             with open(os.path.join(run, "provenance.json"), "w") as f:
                 json.dump({"git_revision": "0123abcd", "version": "9.9"}, f)
-            with open(os.path.join(run, "summary.json"), "w") as f:
-                json.dump({"status": "complete" if k == 0 else "running"}, f)
+            if k == 0:  # pile 1 unfinished: the engine writes summary.json at completion
+                with open(os.path.join(run, "summary.json"), "w") as f:
+                    json.dump({"status": "complete"}, f)
             with open(os.path.join(run, "timing.csv"), "w") as f:
                 f.write(f"step,wall_seconds,step_ms\n10,1.5,0.1\n20,{wall},0.1\n")
             entries.append({"name": f"{protocol}_pile{k:03d}", "pile": k, "protocol": protocol,

@@ -16,7 +16,11 @@ def write(path, text):
 
 
 def write_run(directory, name, status, rows):
+    """A run directory; status "unfinished" writes no summary.json, as the engine does
+    before a run completes."""
     write(os.path.join(directory, name, "series.csv"), "step,theta_g,converged\n" + rows)
+    if status == "unfinished":
+        return
     summary = {"name": name, "protocol": "cycle18", "pile": int(name[-1]), "status": status,
                "steps": 10, "theta_a": None, "theta_r": None, "hash": ""}
     write(os.path.join(directory, name, "summary.json"), json.dumps(summary))
@@ -40,7 +44,7 @@ class LoadEnsemble(unittest.TestCase):
             write_run(tmp, "c_p1", "complete", "0,0,1\n10,0.01,1\n")
             write_run(tmp, "c_p0", "complete", "0,0,1\n10,0.01,1\n")
             write_run(tmp, "c_p2", "failed", "0,0,1\n")
-            write_run(tmp, "c_p3", "running", "0,0,1\n")
+            write_run(tmp, "c_p3", "unfinished", "0,0,1\n")
             entries = [{"name": n, "pile": int(n[-1]), "protocol": "cycle18", "dir": n}
                        for n in ("c_p1", "c_p0", "c_p2", "c_p3")]
             write(os.path.join(tmp, "ensemble.json"), json.dumps({"runs": entries}))
@@ -60,7 +64,7 @@ class LoadEnsemble(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             entries = []
             for name, status in (("d_p0", "complete"), ("t_p0", "complete"),
-                                 ("d_p1", "complete"), ("t_p1", "running")):
+                                 ("d_p1", "complete"), ("t_p1", "unfinished")):
                 write_run(tmp, name, status, "0,0,1\n10,0.01,1\n")
                 entries.append({"name": name, "pile": int(name[-1]), "dir": name,
                                 "protocol": "deposit" if name[0] == "d" else "tilt"})

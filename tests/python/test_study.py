@@ -281,6 +281,19 @@ class CompactionFits(unittest.TestCase):
         # no residual: σ_T/σ_N = a tanθ both ways
         np.testing.assert_allclose(values["residual"], 0.0, atol=1e-12)
 
+    def test_per_cycle_of_an_unfinished_run(self):
+        # the same run cut halfway through its third cycle: cycles 1 and 2 as before, the
+        # partial third left out (its last sample is not at +θ_rev)
+        s = path([10.0, -10.0, 10.0, -10.0, 10.0, -10.0, 10.0])
+        cut = np.nonzero(s["cycle"] == 3)[0][0] + 1000
+        s = {k: v[:cut] for k, v in s.items()}
+        s["c_window"] = 0.80 + 0.001 * s["cycle"]
+        for column in ("eps_v", "z", "lambda", "stress_ratio"):
+            s[column] = np.tan(np.deg2rad(s["theta"]))
+        n, values = long_cycling.per_cycle(s, finished=False)
+        np.testing.assert_array_equal(n, [1, 2])
+        np.testing.assert_allclose(values["c_window"], [0.801, 0.802], rtol=1e-12)
+
 
 class StudyFiles(unittest.TestCase):
     """presets/studies/*.toml: the memory protocols are the cycles the analysis expects."""
