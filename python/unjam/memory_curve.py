@@ -27,6 +27,13 @@ Departure rule, per observable y (ν, ε_V, r_c) and per θ_rev:
 θ_d ≈ θ_rev is a sharp (Kaiser-like) memory of the largest previous inclination; θ_d < θ_rev
 means the reloading already differs from the previous one (memory fading); θ_d > θ_rev that
 the response continues the reversible branch past θ_rev.
+
+Against the virgin loading: per pile, the mean of ν (r_c) on the final reloading minus ν (r_c)
+of the same pile's `tilt` run at the same θ_g, below θ_rev (over VIRGIN_FROM ≤ θ_g ≤ θ_rev)
+and above it (θ_rev ≤ θ_g ≤ min(θ_rev + VIRGIN_ABOVE, VIRGIN_TO)). Zero when the cycled
+pile responds as the virgin one at the same inclination; a Kaiser-like memory is a response
+below the virgin one up to θ_rev and equal to it past θ_rev. The fabric's loops
+against θ_rev: memory_fabric.
 """
 
 import math
@@ -39,7 +46,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import paper  # noqa: E402
+from . import memory_fabric, paper  # noqa: E402
 from .aggregate import align, angle_statistics, describe  # noqa: E402
 from .study import mean_std_text, rotation_segments, smooth_along, write_rows  # noqa: E402
 
@@ -52,6 +59,9 @@ EXTEND_FIT = 2.0  # the reference's continuation is fitted to its last EXTEND_FI
 OFFSET_WINDOW = 0.25  # increments of cumulative observables from their first 0.25° [°]
 K_NOISE = 3.0  # departure: |D| > K_NOISE σ ...
 PERSIST = 1.0  # ... over PERSIST degrees (longer than most bursts of ν, 0.2–1°)
+VIRGIN_FROM = 3.0  # the comparison with the virgin loading starts past its transient [°]
+VIRGIN_ABOVE = 4.0  # ... and extends this far above θ_rev [°] ...
+VIRGIN_TO = 18.0  # ... but not into the pre-avalanche rise (θ_a ≈ 20–23°) [°]
 BOOTSTRAP = 400  # resamples of the piles for θ_d's spread (its percentiles to ~0.1°)
 MEMORY_NAME = re.compile(r"^memory")
 
@@ -174,8 +184,23 @@ def cycle_residual(series, mask):
     return res / np.nanmax(np.abs(series["stress_ratio"][mask]))
 
 
-def amplitude_row(theta_rev, protocol, runs, prev, final):
-    """The CSV row of one θ_rev and the mean curves D(θ_g) of each observable."""
+def virgin_offset(run, tilt, column, final, lo, hi):
+    """Mean over lo ≤ θ_g ≤ hi of `column` on the final reloading (slice `final`) minus the
+    virgin loading's (the first segment of the pile's tilt run) at the same θ_g; NaN if
+    the range is empty."""
+    theta = run.series["theta_g"][final]
+    inside = (theta >= lo) & (theta <= hi)
+    if not inside.any():
+        return math.nan
+    _, start, stop, _ = rotation_segments(tilt.series)[0]
+    virgin = np.interp(theta[inside], tilt.series["theta_g"][start:stop],
+                       tilt.series[column][start:stop])
+    return float(np.nanmean(run.series[column][final][inside] - virgin))
+
+
+def amplitude_row(theta_rev, protocol, runs, prev, final, tilts):
+    """The CSV row of one θ_rev and the mean curves D(θ_g) of each observable; tilts: the
+    piles' tilt runs by pile number."""
     length = len(runs[0])
     row = {"theta_rev": theta_rev, "protocol": protocol, "piles": len(runs)}
     curves = {}
@@ -195,41 +220,54 @@ def amplitude_row(theta_rev, protocol, runs, prev, final):
     residual = [cycle_residual(r.series, m) for r, m in zip(runs, masks)]
     lam_mean = [float(np.nanmean(r.series["lambda"][m])) for r, m in zip(runs, masks)]
     lam_max = [float(np.nanmax(r.series["lambda"][m])) for r, m in zip(runs, masks)]
+    reloading = slice(final.start, min(final.stop, length))
+    ranges = {"below": (VIRGIN_FROM, theta_rev),
+              "above": (theta_rev, min(theta_rev + VIRGIN_ABOVE, VIRGIN_TO))}
+    virgin = {f"virgin_{column}_{side}": [virgin_offset(r, tilts[r.pile], column, reloading,
+                                                        *span)
+                                          for r in runs if r.pile in tilts]
+              for column in ("nu", "rc") for side, span in ranges.items()}
     for name, values in (("residual", residual), ("lambda_mean", lam_mean),
-                         ("lambda_max", lam_max),
+                         ("lambda_max", lam_max), *virgin.items(),
                          ("theta_a", [r.summary.get("theta_a") for r in runs])):
         stats = describe(values)
         row[f"{name}_mean"], row[f"{name}_std"] = stats.mean, stats.std
     return row, curves
 
 
-def _reloading_figure(path, runs_by_rev):
-    """ν, ε_V increment, r_c on the previous (dashed) and final (solid) reloading, per θ_rev."""
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
-    cmap = plt.get_cmap("viridis")
-    revs = list(runs_by_rev)
-    for n, rev in enumerate(revs):
-        _, runs, prev, final = runs_by_rev[rev]
-        color = cmap(n / max(len(revs) - 1, 1))
+def _reloading_figure(path, column, runs_by_rev, rows, tilts):
+    """`column` on the previous (dashed) and final (solid) reloadings and on the virgin
+    loading (dotted; not for cumulative columns), mean over piles, a panel per θ_rev."""
+    fig, axes = memory_fabric.amplitude_panels(len(runs_by_rev))
+    virgin = []
+    if column not in CUMULATIVE and tilts:
+        aligned = align(list(tilts.values()))
+        virgin = [(aligned, slice(*rotation_segments(aligned[0].series)[0][1:3]), ":")]
+    for ax, (rev, (_, runs, prev, final)), row in zip(axes.flat, runs_by_rev.items(), rows):
         length = len(runs[0])
-        for ax, column in zip(axes, OBSERVABLES):
-            for part, style in ((prev, "--"), (slice(final.start, min(final.stop, length)), "-")):
-                theta = runs[0].series["theta_g"][part]
-                y = np.nanmean([r.series[column][part] for r in runs], axis=0)
-                if column in CUMULATIVE:
-                    y = y - np.nanmean(y[theta <= theta[0] + OFFSET_WINDOW])
-                ax.plot(theta, smooth_along(theta, y, SMOOTH) * SCALE[column], style,
-                        color=color, linewidth=1.0,
-                        label=f"{rev:g}°" if style == "-" and column == "nu" else None)
-    for ax, column in zip(axes, OBSERVABLES):
-        ax.set_xlabel(r"$\theta_g$ [°]")
-        ax.set_ylabel(OBSERVABLES[column])
+        parts = [(runs, prev, "--"), (runs, slice(final.start, min(final.stop, length)), "-")]
+        for source, part, style in parts + virgin:
+            theta = source[0].series["theta_g"][part]
+            y = np.nanmean([r.series[column][part] for r in source], axis=0)
+            if column in CUMULATIVE:
+                y = y - np.nanmean(y[theta <= theta[0] + OFFSET_WINDOW])
+            ax.plot(theta, smooth_along(theta, y, SMOOTH) * SCALE[column], style,
+                    color="k" if style == ":" else None, linewidth=0.9)
+        ax.axvline(rev, color="0.5", linewidth=0.6)
+        theta_d = row[f"theta_d_{column}"]
+        if math.isfinite(theta_d):
+            ax.axvline(theta_d, color="r", linewidth=0.6, linestyle="--")
+        ax.set_title(f"θ_rev = {rev:g}°: θ_d = {theta_d:.1f}°", fontsize=8)
         ax.grid(alpha=0.3)
-    axes[0].legend(title=r"$\theta_{rev}$", fontsize=7, ncol=2)
-    fig.suptitle("Reloading from −θ_rev: previous cycle dashed, final reloading to the "
-                 "avalanche solid (mean over piles, 0.5° windows)", fontsize=10)
+    for ax in axes[:, 0]:
+        ax.set_ylabel(OBSERVABLES[column])
+    for ax in axes[-1]:
+        ax.set_xlabel(r"$\theta_g$ [°]")
+    fig.suptitle("Reloading from −θ_rev (mean over piles, 0.5° windows): the first cycle's "
+                 "dashed, the final one to the avalanche solid, the virgin loading (tilt) "
+                 "dotted; gray: θ_rev, red: θ_d", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 
@@ -287,11 +325,19 @@ def run_study(ensembles, out):
     runs_by_rev = memory_runs(ensemble)
     if not runs_by_rev:
         raise SystemExit(f"{ensemble.dir}: no complete memory* runs")
-    rows = [amplitude_row(rev, *entry)[0] for rev, entry in runs_by_rev.items()]
+    tilts = {r.pile: r for r in ensemble.runs("tilt")}
+    rows, loops = [], {}
+    for rev, entry in runs_by_rev.items():
+        row = amplitude_row(rev, *entry, tilts)[0]
+        loop, loops[rev] = memory_fabric.loop_row(rev, entry[1], entry[3])
+        rows.append({**row, **loop})
     write_rows(os.path.join(out, "memory_curve.csv"), rows)
+    memory_fabric.write_figures(out, rows, loops)
     tilt = angle_statistics(ensemble.runs("tilt"))["theta_a"]
     _summary_figure(os.path.join(out, "memory_summary.png"), rows, tilt)
-    _reloading_figure(os.path.join(out, "memory_reloading.png"), runs_by_rev)
+    for column in OBSERVABLES:
+        _reloading_figure(os.path.join(out, f"memory_reloading_{column}.png"), column,
+                          runs_by_rev, rows, tilts)
     lines = [f"tilt θ_a: {tilt.mean:.2f} ± {tilt.std:.2f}° (n = {tilt.n})"]
     for r in rows:
         spans = ", ".join(f"{c} {r[f'theta_d_{c}']:6.2f} [{r[f'theta_d_{c}_p16']:.1f}, "
@@ -299,7 +345,12 @@ def run_study(ensembles, out):
         lines.append(f"θ_rev {r['theta_rev']:4g}°: θ_d {spans}°; θ_a "
                      f"{r['theta_a_mean']:.2f} ± {r['theta_a_std']:.2f}°; res "
                      f"{100 * r['residual_mean']:.2f} %; Λ {r['lambda_mean_mean']:.4f} "
-                     f"(max {r['lambda_max_mean']:.4f}); piles {r['piles']}")
+                     f"(max {r['lambda_max_mean']:.4f}); ν − virgin below/above θ_rev "
+                     f"{100 * r['virgin_nu_below_mean']:.2f}, "
+                     f"{100 * r['virgin_nu_above_mean']:.2f} %; "
+                     f"W(Φ^w) {r['phi_w_width_mean']:.1f} ± {r['phi_w_width_std']:.1f}°, "
+                     f"W(Φ^s) {r['phi_s_width_mean']:.1f} ± {r['phi_s_width_std']:.1f}°; "
+                     f"piles {r['piles']}")
     lines.append("residual over all amplitudes: " + mean_std_text([r["residual_mean"]
                                                                   for r in rows]))
     lines.append(os.path.join(out, "memory_curve.csv"))

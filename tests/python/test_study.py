@@ -2,6 +2,7 @@
 series with known answers."""
 
 import contextlib
+import csv
 import math
 import os
 import tempfile
@@ -10,7 +11,7 @@ import unittest
 import numpy as np
 
 import synthetic
-from unjam import long_cycling, memory_curve, single_piles, study
+from unjam import long_cycling, memory_curve, memory_fabric, single_piles, study
 from unjam.io import Ensemble, Run
 
 DT = 0.01  # θ_g per sample of the fine paths below [°] (the paper's rate, a sample every 10)
@@ -149,6 +150,118 @@ class Departure(unittest.TestCase):
         theta_d, _ = memory_curve.departure_angle(pairs[0][0], np.array([p[1] for p in pairs]),
                                                   [p[2] for p in pairs], 8.0)
         self.assertTrue(math.isnan(theta_d))
+
+
+def doubled(alpha):
+    """(cos 2α, sin 2α) of axial angles α [°]."""
+    return np.cos(np.deg2rad(2 * alpha)), np.sin(np.deg2rad(2 * alpha))
+
+
+def switching_series(theta_rev, delta, plateau, pile):
+    """A memory run whose axes switch as α = plateau·tanh((θ − θ_s)/0.3°): Φ^w at θ_s =
+    θ_rev − Δ on the unloadings and −θ_rev + Δ on the loadings (a switch Δ after each
+    reversal), Φ^s and Φ at θ_s = 0 both ways; plus 0.5° of noise."""
+    s = path([theta_rev, -theta_rev, theta_rev, -theta_rev, 24.0])
+    rng = np.random.default_rng(pile)
+    down = np.diff(s["theta_g"], prepend=s["theta_g"][0]) < 0
+    early = np.where(down, theta_rev - delta, -theta_rev + delta)
+    for column, at in (("phi_w", early), ("phi_s", 0.0), ("phi", 0.0)):
+        s[column] = (plateau * np.tanh((s["theta_g"] - at) / 0.3)
+                     + 0.5 * rng.standard_normal(s["theta_g"].size))
+    return s
+
+
+class FabricLoops(unittest.TestCase):
+    def test_switch_either_way_round(self):
+        # α from −50° to +50° through 0°, and from +50° to +130° (≡ −50°) through 90°: both
+        # halfway (by symmetry) at θ* = 3°, whichever way the axis turns
+        theta = np.linspace(0.0, 6.0, 601)
+        ramp = np.tanh((theta - 3.0) / 0.3)
+        for alpha in (50.0 * ramp, 90.0 + 40.0 * ramp):
+            self.assertAlmostEqual(memory_fabric.switch_angle(theta, *doubled(alpha)), 3.0,
+                                   delta=1e-3)
+
+    def test_small_turn_is_no_switch(self):
+        # a turn of 0.9 MIN_TURN has no switch, one of 1.1 MIN_TURN has it at 3°
+        theta = np.linspace(0.0, 6.0, 601)
+        ramp = np.tanh((theta - 3.0) / 0.3)
+        small, large = (0.5 * f * memory_fabric.MIN_TURN * ramp for f in (0.9, 1.1))
+        self.assertTrue(math.isnan(memory_fabric.switch_angle(theta, *doubled(small))))
+        self.assertAlmostEqual(memory_fabric.switch_angle(theta, *doubled(large)), 3.0,
+                               delta=1e-3)
+
+    def test_loop_width_of_an_early_switch(self):
+        # Φ^w switches Δ = 3° after each reversal of 10° cycles: W = 2θ_rev − 2Δ = 14°, in
+        # every pile and for the mean axis; Φ^s switches at 0° both ways: W = 0. The 0.5°
+        # noise averages over the 0.5° window (51 samples) to 0.07°, which moves a crossing
+        # on a slope of 50°/0.3° by 4e-4°.
+        runs = [Run(dir="", series=switching_series(10.0, 3.0, 40.0, k), summary={},
+                    config_text="") for k in range(4)]
+        _, final, _ = memory_curve.reloading_pair(runs[0].series)
+        row, curves = memory_fabric.loop_row(10.0, runs, final)
+        self.assertAlmostEqual(row["phi_w_width_mean"], 14.0, delta=0.02)
+        self.assertAlmostEqual(row["phi_w_width_of_mean"], 14.0, delta=0.02)
+        self.assertAlmostEqual(row["phi_w_switch_unloading_mean"], 7.0, delta=0.02)
+        self.assertAlmostEqual(row["phi_s_width_mean"], 0.0, delta=0.02)
+        # four half cycles: two unloadings, the first cycle's reloading, the final one to +θ_rev
+        self.assertEqual(len(curves["phi_w"]), 4)
+        self.assertLessEqual(curves["phi_w"][-1][0][-1], 10.0)
+
+
+class MemoryStudy(unittest.TestCase):
+    def test_study_writes_rows_and_figures(self):
+        # 3 piles, tilt and θ_rev = 8°, 10°: ν = 0.01 θ_g everywhere plus a noise of 1e-3 (no
+        # departure; no offset from the virgin loading beyond the noise's mean over 400–500
+        # samples, 1e-3·√2/√400 = 7e-5), Φ^w switching 3° after each reversal (W = 2θ_rev − 6°)
+        def run(series, protocol, k):
+            rng = np.random.default_rng(k)
+            for column in ("nu", "rc", "eps_v", "stress_ratio", "lambda"):
+                series[column] = 0.01 * series["theta_g"] + 1e-3 * rng.standard_normal(
+                    series["theta_g"].size)
+            return Run(dir="", series=series, config_text="",
+                       summary={"pile": k, "protocol": protocol, "theta_a": 22.0 + k})
+        by_protocol = {"tilt": [run(path([24.0]), "tilt", k) for k in range(3)]}
+        for rev in (8.0, 10.0):
+            by_protocol[f"memory{rev:02.0f}"] = [
+                run(switching_series(rev, 3.0, 40.0, k), f"memory{rev:02.0f}", k)
+                for k in range(3)]
+        with tempfile.TemporaryDirectory() as out:
+            lines = memory_curve.run_study([Ensemble(dir="synthetic",
+                                                     by_protocol=by_protocol)], out)
+            for name in ("memory_summary.png", "memory_reloading_nu.png",
+                         "memory_loops_phi_w.png", "memory_loops_phi_s.png",
+                         "memory_loop_width.png"):
+                self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+            with open(os.path.join(out, "memory_curve.csv")) as handle:
+                rows = list(csv.DictReader(handle))
+        self.assertEqual(lines[0], "tilt θ_a: 23.00 ± 1.00° (n = 3)")
+        self.assertEqual([float(r["theta_rev"]) for r in rows], [8.0, 10.0])
+        for r in rows:
+            rev = float(r["theta_rev"])
+            self.assertAlmostEqual(float(r["phi_w_width_mean"]), 2 * rev - 6.0, delta=0.02)
+            self.assertTrue(math.isnan(float(r["theta_d_nu"])))
+            for side in ("below", "above"):  # 3 standard errors of the noise's mean
+                self.assertAlmostEqual(float(r[f"virgin_nu_{side}_mean"]), 0.0, delta=2.1e-4)
+
+
+class VirginLoading(unittest.TestCase):
+    def test_offsets_below_and_above_theta_rev(self):
+        # virgin ν = 0.01 θ; the final reloading 0.005 lower up to θ_rev = 8°, on the virgin
+        # curve past it: below −0.005 (over 3°–8°), above 0 (8°–12°); θ_g of the tilt run on a
+        # grid of its own, so the comparison interpolates (exact for a linear ν)
+        s = path([8.0, -8.0, 8.0, -8.0, 24.0])
+        _, final, _ = memory_curve.reloading_pair(s)
+        s["nu"] = 0.01 * s["theta_g"] - 0.005 * (s["theta_g"] < 8.0)
+        tilt = {"theta_g": np.linspace(0.0, 25.0, 1234), "segment": np.zeros(1234)}
+        tilt["nu"] = 0.01 * tilt["theta_g"]
+        run, virgin = (Run(dir="", series=x, summary={}, config_text="") for x in (s, tilt))
+        below = memory_curve.virgin_offset(run, virgin, "nu", final, 3.0, 8.0)
+        above = memory_curve.virgin_offset(run, virgin, "nu", final, 8.0, 12.0)
+        # the sample at θ_g = 8.0 exactly is on the virgin curve: 1 of the 501 samples below
+        self.assertAlmostEqual(below, -0.005 * 500 / 501, delta=1e-9)
+        self.assertAlmostEqual(above, 0.0, delta=1e-12)
+        self.assertTrue(math.isnan(memory_curve.virgin_offset(run, virgin, "nu", final,
+                                                              30.0, 31.0)))
 
 
 def reversal_series(nu0=0.12, decay=1.0, rc0=20.0, jump_at=5.0, phi_before=40.0,
