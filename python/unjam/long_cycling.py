@@ -4,7 +4,9 @@ Cycle n ≥ 1 of a run is the samples of its `cycle` column equal to n (from +θ
 +θ_rev; cycle 0 is the first loading). Per pile and cycle: C (interior window) and ε_V at the
 cycle's last sample (at +θ_rev, the same state of the protocol every cycle), the means of Z
 and Λ over the cycle, and its residual stress ratio (paper.residual_stress over the cycle,
-with the pile's first-loading a, over the cycle's max |σ_T/σ_N|). The ensemble means of C(n)
+with the pile's first-loading a, over the cycle's max |σ_T/σ_N|), and the loop widths W of
+Φ^w and Φ^s over the cycle (memory_fabric: the switch angle of its unloading minus that of
+its loading). The ensemble means of C(n)
 and ε_V(n) are fitted by two laws of slow compaction:
 - logarithmic: y(n) = y_1 + b ln n (linear least squares, exact);
 - stretched exponential: y(n) = y_∞ + A exp(−(n/τ)^β), linear in (y_∞, A) for fixed (τ, β):
@@ -29,7 +31,9 @@ import numpy as np  # noqa: E402
 
 from . import paper  # noqa: E402
 from .aggregate import describe  # noqa: E402
-from .study import write_rows  # noqa: E402
+from .memory_fabric import SMOOTH, loop_width, switch_angle  # noqa: E402
+from .single_piles import smooth_axial  # noqa: E402
+from .study import rotation_segments, write_rows  # noqa: E402
 
 MIN_CYCLES = 3  # a protocol is "long cycling" with at least this many cycles
 TAU_RANGE = (0.1, 1e4)  # τ grid [cycles]
@@ -37,7 +41,7 @@ BETA_RANGE = (0.05, 2.0)  # β grid [-]
 GRID = 81  # points per axis of the (τ, β) grid
 REFINE = 14  # refinements of the grid around the best point ...
 SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a quarter of the last)
-PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual")
+PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual", "phi_w_width", "phi_s_width")
 
 
 def per_cycle(series, finished=True):
@@ -46,6 +50,7 @@ def per_cycle(series, finished=True):
     cycle = np.asarray(series["cycle"])
     numbers = np.arange(1, int(np.nanmax(cycle)) + (1 if finished else 0))
     a = paper.stress_ratio_slope(series)
+    segments = rotation_segments(series)
     out = {name: np.full(numbers.size, np.nan) for name in PER_CYCLE}
     for k, n in enumerate(numbers):
         mask = cycle == n
@@ -58,7 +63,19 @@ def per_cycle(series, finished=True):
         out["lambda"][k] = np.nanmean(series["lambda"][mask])
         out["residual"][k] = paper.residual_stress(series, a, mask) / np.nanmax(
             np.abs(series["stress_ratio"][mask]))
+        halves = [(slice(start, stop), d) for _, start, stop, d in segments if mask[start]]
+        for column in ("phi_w", "phi_s"):
+            out[f"{column}_width"][k] = cycle_loop_width(series, column, halves)
     return numbers, out
+
+
+def cycle_loop_width(series, column, halves):
+    """W of `column` over one cycle's half cycles [(slice, direction)] (memory_fabric)."""
+    angles = []
+    for part, _ in halves:
+        theta = series["theta_g"][part]
+        angles.append(switch_angle(theta, *smooth_axial(theta, series[column][part], SMOOTH)))
+    return loop_width(angles, [d for _, d in halves])
 
 
 def fit_log(n, y):
@@ -127,7 +144,7 @@ def long_protocols(ensemble):
 
 
 def _figure(path, protocol, n, means, stds, fits):
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+    fig, axes = plt.subplots(2, 3, figsize=(16, 7.5))
     fine = np.geomspace(1, n[-1], 200)
     for ax, name, label, scale in ((axes[0, 0], "c_window", "C", 1.0),
                                    (axes[0, 1], "eps_v", r"$\varepsilon_V$ [$10^{-3}$]", 1e3)):
@@ -151,6 +168,13 @@ def _figure(path, protocol, n, means, stds, fits):
     ax.errorbar(n, 100 * means["residual"], 100 * np.nan_to_num(stds["residual"]), fmt="o",
                 markersize=3, capsize=2, label=r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]")
     ax.legend(fontsize=7)
+    ax = axes[1, 2]
+    for column, label in (("phi_w_width", r"$\Phi^w$"), ("phi_s_width", r"$\Phi^s$")):
+        ax.errorbar(n, means[column], np.nan_to_num(stds[column]), fmt="o", markersize=3,
+                    capsize=2, label=label)
+    ax.set_ylabel("loop width W over the cycle [°]")
+    ax.legend(fontsize=7)
+    axes[0, 2].set_visible(False)
     for ax in axes.ravel():
         ax.set_xlabel("cycle n")
         ax.grid(alpha=0.3)

@@ -157,11 +157,12 @@ def doubled(alpha):
     return np.cos(np.deg2rad(2 * alpha)), np.sin(np.deg2rad(2 * alpha))
 
 
-def switching_series(theta_rev, delta, plateau, pile):
-    """A memory run whose axes switch as α = plateau·tanh((θ − θ_s)/0.3°): Φ^w at θ_s =
-    θ_rev − Δ on the unloadings and −θ_rev + Δ on the loadings (a switch Δ after each
-    reversal), Φ^s and Φ at θ_s = 0 both ways; plus 0.5° of noise."""
-    s = path([theta_rev, -theta_rev, theta_rev, -theta_rev, 24.0])
+def switching_series(theta_rev, delta, plateau, pile, targets=None):
+    """A memory run (or the path through `targets`) whose axes switch as
+    α = plateau·tanh((θ − θ_s)/0.3°): Φ^w at θ_s = θ_rev − Δ on the unloadings and
+    −θ_rev + Δ on the loadings (a switch Δ after each reversal), Φ^s and Φ at θ_s = 0 both
+    ways; plus 0.5° of noise."""
+    s = path(targets or [theta_rev, -theta_rev, theta_rev, -theta_rev, 24.0])
     rng = np.random.default_rng(pile)
     down = np.diff(s["theta_g"], prepend=s["theta_g"][0]) < 0
     early = np.where(down, theta_rev - delta, -theta_rev + delta)
@@ -380,15 +381,21 @@ class CompactionFits(unittest.TestCase):
     def test_per_cycle(self):
         # three cycles at 10°: C and ε_V read at each cycle's last sample (+θ_rev), Z and Λ
         # averaged over the cycle
-        s = path([10.0, -10.0, 10.0, -10.0, 10.0, -10.0, 10.0])
+        targets = [10.0, -10.0, 10.0, -10.0, 10.0, -10.0, 10.0]
+        s = path(targets)
         cycle = s["cycle"]
         s["c_window"] = 0.80 + 0.001 * cycle
         s["eps_v"] = -1e-4 * cycle
         s["z"] = 3.0 + 0.1 * cycle
         s["lambda"] = 0.05 + 0 * cycle
         s["stress_ratio"] = 0.8 * np.tan(np.deg2rad(s["theta"]))
+        # Φ^w switching 3° after each reversal (W = 2·10° − 6° = 14° every cycle), Φ^s at 0°
+        switching = switching_series(10.0, 3.0, 40.0, 0, targets)
+        s["phi_w"], s["phi_s"] = switching["phi_w"], switching["phi_s"]
         n, values = long_cycling.per_cycle(s)
         np.testing.assert_array_equal(n, [1, 2, 3])
+        np.testing.assert_allclose(values["phi_w_width"], 14.0, atol=0.02)
+        np.testing.assert_allclose(values["phi_s_width"], 0.0, atol=0.02)
         np.testing.assert_allclose(values["c_window"], [0.801, 0.802, 0.803], rtol=1e-12)
         np.testing.assert_allclose(values["z"], [3.1, 3.2, 3.3], rtol=1e-12)
         # no residual: σ_T/σ_N = a tanθ both ways
@@ -401,7 +408,7 @@ class CompactionFits(unittest.TestCase):
         cut = np.nonzero(s["cycle"] == 3)[0][0] + 1000
         s = {k: v[:cut] for k, v in s.items()}
         s["c_window"] = 0.80 + 0.001 * s["cycle"]
-        for column in ("eps_v", "z", "lambda", "stress_ratio"):
+        for column in ("eps_v", "z", "lambda", "stress_ratio", "phi_w", "phi_s"):
             s[column] = np.tan(np.deg2rad(s["theta"]))
         n, values = long_cycling.per_cycle(s, finished=False)
         np.testing.assert_array_equal(n, [1, 2])
