@@ -67,16 +67,25 @@ def half_cycles(series, final, theta_rev):
     return out + [(slice(final.start, final.start + int(np.sum(theta <= theta_rev))), +1)]
 
 
-def vectors(runs, column, part):
-    """(cos 2α, sin 2α) of each pile's axis over the samples `part` (rows: piles)."""
+def mean_axis(runs, column, part):
+    """The axis [°] of the mean of the piles' doubled-angle vectors over the samples `part`."""
     doubled = np.deg2rad(2.0 * np.array([r.series[column][part] for r in runs], dtype=float))
-    return np.cos(doubled), np.sin(doubled)
+    return axial_angle(np.cos(doubled).mean(axis=0), np.sin(doubled).mean(axis=0))
+
+
+def finite_mean(values, axis=None):
+    """Mean of the finite values (along `axis`); NaN where there is none (no warning)."""
+    values = np.asarray(values, dtype=float)
+    finite = np.isfinite(values)
+    count = finite.sum(axis=axis)
+    return np.where(count > 0, np.where(finite, values, 0.0).sum(axis=axis)
+                    / np.maximum(count, 1), math.nan)
 
 
 def loop_width(theta_s, directions):
     """Mean switch angle of the unloadings (direction −1) minus that of the loadings (+1)."""
     theta_s, directions = np.asarray(theta_s), np.asarray(directions)
-    return float(np.nanmean(theta_s[directions < 0]) - np.nanmean(theta_s[directions > 0]))
+    return float(finite_mean(theta_s[directions < 0]) - finite_mean(theta_s[directions > 0]))
 
 
 def loop_row(theta_rev, runs, final):
@@ -92,17 +101,16 @@ def loop_row(theta_rev, runs, final):
         of_mean, curves[column] = [], []
         for j, (part, _) in enumerate(parts):
             theta = series["theta_g"][part]
-            cos2, sin2 = vectors(runs, column, part)
-            for k in range(len(runs)):
-                c, s = smooth_axial(theta, axial_angle(cos2[k], sin2[k]), SMOOTH)
+            for k, run in enumerate(runs):
+                c, s = smooth_axial(theta, run.series[column][part], SMOOTH)
                 per_pile[k, j] = switch_angle(theta, c, s)
-            c, s = smooth_axial(theta, axial_angle(cos2.mean(0), sin2.mean(0)), SMOOTH)
+            c, s = smooth_axial(theta, mean_axis(runs, column, part), SMOOTH)
             of_mean.append(switch_angle(theta, c, s))
             curves[column].append((theta, axial_angle(c, s), of_mean[-1]))
         unloading = per_pile[:, np.array(directions) < 0]
         loading = per_pile[:, np.array(directions) > 0]
-        for name, values in (("switch_unloading", np.nanmean(unloading, axis=1)),
-                             ("switch_loading", np.nanmean(loading, axis=1)),
+        for name, values in (("switch_unloading", finite_mean(unloading, axis=1)),
+                             ("switch_loading", finite_mean(loading, axis=1)),
                              ("width", [loop_width(p, directions) for p in per_pile])):
             stats = describe(values)
             row[f"{column}_{name}_mean"], row[f"{column}_{name}_std"] = stats.mean, stats.std
