@@ -31,8 +31,7 @@ import numpy as np  # noqa: E402
 
 from . import paper  # noqa: E402
 from .aggregate import describe  # noqa: E402
-from .memory_fabric import SMOOTH, loop_width, switch_angle  # noqa: E402
-from .single_piles import smooth_axial  # noqa: E402
+from .memory_fabric import axis_switch, loop_width  # noqa: E402
 from .study import rotation_segments, write_rows  # noqa: E402
 
 MIN_CYCLES = 3  # a protocol is "long cycling" with at least this many cycles
@@ -71,10 +70,8 @@ def per_cycle(series, finished=True):
 
 def cycle_loop_width(series, column, halves):
     """W of `column` over one cycle's half cycles [(slice, direction)] (memory_fabric)."""
-    angles = []
-    for part, _ in halves:
-        theta = series["theta_g"][part]
-        angles.append(switch_angle(theta, *smooth_axial(theta, series[column][part], SMOOTH)))
+    angles = [axis_switch(series["theta_g"][part], series[column][part])[0]
+              for part, _ in halves]
     return loop_width(angles, [d for _, d in halves])
 
 

@@ -199,11 +199,9 @@ def virgin_offset(run, tilt, column, final, lo, hi):
 
 
 def amplitude_row(theta_rev, protocol, runs, prev, final, tilts):
-    """The CSV row of one θ_rev and the mean curves D(θ_g) of each observable; tilts: the
-    piles' tilt runs by pile number."""
+    """The CSV row of one θ_rev; tilts: the piles' tilt runs by pile number."""
     length = len(runs[0])
     row = {"theta_rev": theta_rev, "protocol": protocol, "piles": len(runs)}
-    curves = {}
     for column in OBSERVABLES:
         pairs = [branch_difference(r.series, column, prev, final, length) for r in runs]
         theta = pairs[0][0]
@@ -215,7 +213,6 @@ def amplitude_row(theta_rev, protocol, runs, prev, final, tilts):
         row[f"theta_d_{column}_p16"], row[f"theta_d_{column}_p84"] = lo, hi
         row[f"theta_d_{column}_found"] = fraction
         row[f"noise_{column}"] = sigma
-        curves[column] = (theta, np.nanmean(differences, axis=0), sigma)
     masks = [cycles_mask(r.series, final) for r in runs]
     residual = [cycle_residual(r.series, m) for r, m in zip(runs, masks)]
     lam_mean = [float(np.nanmean(r.series["lambda"][m])) for r, m in zip(runs, masks)]
@@ -232,7 +229,7 @@ def amplitude_row(theta_rev, protocol, runs, prev, final, tilts):
                          ("theta_a", [r.summary.get("theta_a") for r in runs])):
         stats = describe(values)
         row[f"{name}_mean"], row[f"{name}_std"] = stats.mean, stats.std
-    return row, curves
+    return row
 
 
 def _reloading_figure(path, column, runs_by_rev, rows, tilts):
@@ -328,7 +325,7 @@ def run_study(ensembles, out):
     tilts = {r.pile: r for r in ensemble.runs("tilt")}
     rows, loops = [], {}
     for rev, entry in runs_by_rev.items():
-        row = amplitude_row(rev, *entry, tilts)[0]
+        row = amplitude_row(rev, *entry, tilts)
         loop, loops[rev] = memory_fabric.loop_row(rev, entry[1], entry[3])
         rows.append({**row, **loop})
     write_rows(os.path.join(out, "memory_curve.csv"), rows)

@@ -58,6 +58,12 @@ def switch_angle(theta, cos2, sin2):
     return float(theta[i] + (theta[i + 1] - theta[i]) * p[i] / (p[i] - p[i + 1]))
 
 
+def axis_switch(theta, angle):
+    """(θ_s, the smoothed axis [°]) of axial angles `angle` [°] along one half cycle θ."""
+    cos2, sin2 = smooth_axial(theta, angle, SMOOTH)
+    return switch_angle(theta, cos2, sin2), axial_angle(cos2, sin2)
+
+
 def half_cycles(series, final, theta_rev):
     """[(slice, direction)] of the half cycles after the first loading: segments 1–3 and the
     final reloading up to +θ_rev (final: its slice, cut at the aligned length)."""
@@ -102,11 +108,10 @@ def loop_row(theta_rev, runs, final):
         for j, (part, _) in enumerate(parts):
             theta = series["theta_g"][part]
             for k, run in enumerate(runs):
-                c, s = smooth_axial(theta, run.series[column][part], SMOOTH)
-                per_pile[k, j] = switch_angle(theta, c, s)
-            c, s = smooth_axial(theta, mean_axis(runs, column, part), SMOOTH)
-            of_mean.append(switch_angle(theta, c, s))
-            curves[column].append((theta, axial_angle(c, s), of_mean[-1]))
+                per_pile[k, j] = axis_switch(theta, run.series[column][part])[0]
+            theta_s, axis = axis_switch(theta, mean_axis(runs, column, part))
+            of_mean.append(theta_s)
+            curves[column].append((theta, axis, theta_s))
         unloading = per_pile[:, np.array(directions) < 0]
         loading = per_pile[:, np.array(directions) > 0]
         for name, values in (("switch_unloading", finite_mean(unloading, axis=1)),
