@@ -1,4 +1,4 @@
-"""Long cycling (issue 14, item 3): compaction against the number of cycles.
+"""Long cycling (issue 14, item 4): compaction against the number of cycles.
 
 Cycle n ≥ 1 of a run is the samples of its `cycle` column equal to n (from +θ_rev back to
 +θ_rev; cycle 0 is the first loading). Per pile and cycle: C (interior window) and ε_V at the
