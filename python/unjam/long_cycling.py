@@ -6,8 +6,9 @@ cycle's last sample (at +θ_rev, the same state of the protocol every cycle), th
 and Λ over the cycle, and its residual stress ratio (paper.residual_stress over the cycle,
 with the pile's first-loading a, over the cycle's max |σ_T/σ_N|), and the loop widths W of
 Φ^w and Φ^s over the cycle (memory_fabric: the switch angle of its unloading minus that of
-its loading). The ensemble means of C(n)
-and ε_V(n) are fitted by two laws of slow compaction:
+its loading), the largest E_k of the cycle and its number of rearrangements (holds of the
+rotation, SPEC §4). The ensemble means of C(n) and ε_V(n), and each pile's, are fitted by two
+laws of slow compaction (the piles' fits give the laws' spread):
 - logarithmic: y(n) = y_1 + b ln n (linear least squares, exact);
 - stretched exponential: y(n) = y_∞ + A exp(−(n/τ)^β), linear in (y_∞, A) for fixed (τ, β):
   least squares on a (τ, β) grid (τ from TAU_RANGE cycles on a log scale, β in BETA_RANGE),
@@ -31,6 +32,7 @@ import numpy as np  # noqa: E402
 
 from . import paper  # noqa: E402
 from .aggregate import describe  # noqa: E402
+from .columns import HOLD  # noqa: E402
 from .memory_fabric import axis_switch, loop_width  # noqa: E402
 from .study import rotation_segments, write_rows  # noqa: E402
 
@@ -40,7 +42,9 @@ BETA_RANGE = (0.05, 2.0)  # β grid [-]
 GRID = 81  # points per axis of the (τ, β) grid
 REFINE = 14  # refinements of the grid around the best point ...
 SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a quarter of the last)
-PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual", "phi_w_width", "phi_s_width")
+PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual", "phi_w_width", "phi_s_width",
+             "ek_max", "holds")
+FITTED = ("c_window", "eps_v")
 
 
 def per_cycle(series, finished=True):
@@ -62,10 +66,18 @@ def per_cycle(series, finished=True):
         out["lambda"][k] = np.nanmean(series["lambda"][mask])
         out["residual"][k] = paper.residual_stress(series, a, mask) / np.nanmax(
             np.abs(series["stress_ratio"][mask]))
+        out["ek_max"][k] = np.nanmax(series["ek"][mask])
+        out["holds"][k] = hold_count(series["branch"][mask])
         halves = [(slice(start, stop), d) for _, start, stop, d in segments if mask[start]]
         for column in ("phi_w", "phi_s"):
             out[f"{column}_width"][k] = cycle_loop_width(series, column, halves)
     return numbers, out
+
+
+def hold_count(branch):
+    """The number of holds (runs of HOLD samples) in a cycle's branch column."""
+    held = np.asarray(branch) == HOLD
+    return int(np.count_nonzero(held[1:] & ~held[:-1]) + held[0]) if held.size else 0
 
 
 def cycle_loop_width(series, column, halves):
@@ -171,7 +183,13 @@ def _figure(path, protocol, n, means, stds, fits):
                     capsize=2, label=label)
     ax.set_ylabel("loop width W over the cycle [°]")
     ax.legend(fontsize=7)
-    axes[0, 2].set_visible(False)
+    ax = axes[0, 2]
+    ax.errorbar(n, means["ek_max"], np.nan_to_num(stds["ek_max"]), fmt="o", markersize=3,
+                capsize=2)
+    ax.set_yscale("log")
+    ax.set_ylabel(r"largest $E_k$ of the cycle [$\bar m g \bar d$ per grain]")
+    ax.set_title(f"rearrangements (holds) over the cycles: {np.nansum(means['holds']):.3g} "
+                 "a pile", fontsize=8)
     for ax in axes.ravel():
         ax.set_xlabel("cycle n")
         ax.grid(alpha=0.3)
@@ -182,34 +200,97 @@ def _figure(path, protocol, n, means, stds, fits):
     plt.close(fig)
 
 
+def protocol_tables(runs):
+    """(cycle numbers, {column: (piles × cycles) array}) over the cycles all piles have."""
+    tables = [per_cycle(run.series, run.status == "complete") for run in runs]
+    count = min(len(t[0]) for t in tables)
+    return tables[0][0][:count], {name: np.array([t[1][name][:count] for t in tables])
+                                  for name in PER_CYCLE}
+
+
+def protocol_fits(protocol, runs, n, stacked, means):
+    """The fit rows of one protocol: the ensemble mean's (pile "mean"), then each pile's."""
+    rows = []
+    for name in FITTED:
+        rows.append({"protocol": protocol, "pile": "mean", **fit_row(name, n, means[name])})
+        rows += [{"protocol": protocol, "pile": run.pile, **fit_row(name, n, values)}
+                 for run, values in zip(runs, stacked[name])]
+    return rows
+
+
+def fit_lines(protocol, rows):
+    """Text lines: the mean's fit of each quantity and the spread of the piles' fits."""
+    lines = []
+    for name in FITTED:
+        mean = next(r for r in rows if r["quantity"] == name and r["pile"] == "mean")
+        piles = [r for r in rows if r["quantity"] == name and r["pile"] != "mean"]
+        lines.append(f"{protocol} {name}: log y1 {mean['log_y1']:.6g} b {mean['log_b']:.4g} "
+                     f"(rms {mean['log_rms']:.2g}); stretched y_inf {mean['se_y_inf']:.6g} "
+                     f"A {mean['se_A']:.4g} tau {mean['se_tau']:.4g} beta "
+                     f"{mean['se_beta']:.3g} (rms {mean['se_rms']:.2g}"
+                     f"{', at the grid bound' if mean['se_at_bound'] else ''}); better: "
+                     f"{mean['better']}")
+        spread = {key: describe([r[key] for r in piles])
+                  for key in ("log_b", "se_tau", "se_beta", "se_y_inf")}
+        lines.append(f"  {len(piles)} piles: b {spread['log_b'].mean:.4g} ± "
+                     f"{spread['log_b'].std:.2g}; tau {spread['se_tau'].min:.3g}"
+                     f"..{spread['se_tau'].max:.3g}; beta {spread['se_beta'].mean:.3g} ± "
+                     f"{spread['se_beta'].std:.2g}; y_inf {spread['se_y_inf'].mean:.5g} ± "
+                     f"{spread['se_y_inf'].std:.2g}; stretched better in "
+                     f"{sum(r['better'] == 'stretched' for r in piles)}, at the bound in "
+                     f"{sum(bool(r['se_at_bound']) for r in piles)}")
+    return lines
+
+
+AMPLITUDE_PANELS = (("eps_v", r"$\varepsilon_V$ at +θ_rev", 1.0),
+                    ("c_window", "C at +θ_rev", 1.0),
+                    ("z", "Z (mean over the cycle)", 1.0),
+                    ("lambda", r"$\Lambda$ mean over the cycle [%]", 100.0),
+                    ("residual", r"$(\sigma_T/\sigma_N)_{res}$ / typical [%]", 100.0),
+                    ("phi_w_width", r"W of $\Phi^w$ over the cycle [°]", 1.0))
+
+
+def _amplitudes_figure(path, curves):
+    """The protocols side by side: one panel per AMPLITUDE_PANELS quantity, a curve each."""
+    fig, axes = plt.subplots(2, 3, figsize=(16, 7.5))
+    for ax, (name, label, scale) in zip(axes.ravel(), AMPLITUDE_PANELS):
+        for protocol, (n, means, stds) in curves.items():
+            line, = ax.plot(n, means[name] * scale, "-", label=protocol)
+            ax.fill_between(n, (means[name] - np.nan_to_num(stds[name])) * scale,
+                            (means[name] + np.nan_to_num(stds[name])) * scale,
+                            color=line.get_color(), alpha=0.2)
+        ax.set_xscale("log")
+        ax.set_xlabel("cycle n")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("long cycling: mean over the piles ± their standard deviation", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
 def run_study(ensembles, out):
-    lines, cycle_rows, fit_rows = [], [], []
+    lines, cycle_rows, fit_rows, curves = [], [], [], {}
     for protocol, runs in long_protocols(ensembles[0]).items():
-        tables = [per_cycle(run.series, run.status == "complete") for run in runs]
-        count = min(len(t[0]) for t in tables)
-        n = tables[0][0][:count]
-        means, stds = {}, {}
-        for name in PER_CYCLE:
-            stacked = np.array([t[1][name][:count] for t in tables])
-            means[name] = np.nanmean(stacked, axis=0)
-            stds[name] = np.array([describe(col).std for col in stacked.T])
-        for k in range(count):
-            row = {"protocol": protocol, "cycle": int(n[k]), "piles": len(runs)}
+        n, stacked = protocol_tables(runs)
+        means = {name: np.nanmean(stacked[name], axis=0) for name in PER_CYCLE}
+        stds = {name: np.array([describe(col).std for col in stacked[name].T])
+                for name in PER_CYCLE}
+        for k, cycle in enumerate(n):
+            row = {"protocol": protocol, "cycle": int(cycle), "piles": len(runs)}
             for name in PER_CYCLE:
                 row[f"{name}_mean"], row[f"{name}_std"] = means[name][k], stds[name][k]
             cycle_rows.append(row)
-        fits = {name: fit_row(name, n, means[name]) for name in ("c_window", "eps_v")}
-        fit_rows += [{"protocol": protocol, **f} for f in fits.values()]
+        rows = protocol_fits(protocol, runs, n, stacked, means)
+        fit_rows += rows
+        fits = {r["quantity"]: r for r in rows if r["pile"] == "mean"}
         _figure(os.path.join(out, f"long_{protocol}.png"), protocol, n, means, stds, fits)
-        for f in fits.values():
-            lines.append(f"{protocol} {f['quantity']}: log y1 {f['log_y1']:.6g} b "
-                         f"{f['log_b']:.4g} (rms {f['log_rms']:.2g}); stretched y_inf "
-                         f"{f['se_y_inf']:.6g} A {f['se_A']:.4g} tau {f['se_tau']:.4g} beta "
-                         f"{f['se_beta']:.3g} (rms {f['se_rms']:.2g}"
-                         f"{', at the grid bound' if f['se_at_bound'] else ''}); better: "
-                         f"{f['better']}")
+        curves[protocol] = (n, means, stds)
+        lines += fit_lines(protocol, rows)
     if not cycle_rows:
         raise SystemExit(f"{ensembles[0].dir}: no complete runs of {MIN_CYCLES}+ cycles")
+    _amplitudes_figure(os.path.join(out, "long_cycling_amplitudes.png"), curves)
     write_rows(os.path.join(out, "long_cycling.csv"), cycle_rows)
     write_rows(os.path.join(out, "long_cycling_fits.csv"), fit_rows)
     lines.append(os.path.join(out, "long_cycling.csv"))

@@ -12,6 +12,7 @@ import numpy as np
 
 import synthetic
 from unjam import long_cycling, memory_curve, memory_fabric, single_piles, study
+from unjam.columns import HOLD
 from unjam.io import Ensemble, Run
 
 DT = 0.01  # θ_g per sample of the fine paths below [°] (the paper's rate, a sample every 10)
@@ -388,6 +389,7 @@ class CompactionFits(unittest.TestCase):
         s["eps_v"] = -1e-4 * cycle
         s["z"] = 3.0 + 0.1 * cycle
         s["lambda"] = 0.05 + 0 * cycle
+        s["ek"] = 1e-4 + 0 * cycle
         s["stress_ratio"] = 0.8 * np.tan(np.deg2rad(s["theta"]))
         # Φ^w switching 3° after each reversal (W = 2·10° − 6° = 14° every cycle), Φ^s at 0°
         switching = switching_series(10.0, 3.0, 40.0, 0, targets)
@@ -408,11 +410,65 @@ class CompactionFits(unittest.TestCase):
         cut = np.nonzero(s["cycle"] == 3)[0][0] + 1000
         s = {k: v[:cut] for k, v in s.items()}
         s["c_window"] = 0.80 + 0.001 * s["cycle"]
-        for column in ("eps_v", "z", "lambda", "stress_ratio", "phi_w", "phi_s"):
+        for column in ("eps_v", "z", "lambda", "ek", "stress_ratio", "phi_w", "phi_s"):
             s[column] = np.tan(np.deg2rad(s["theta"]))
         n, values = long_cycling.per_cycle(s, finished=False)
         np.testing.assert_array_equal(n, [1, 2])
         np.testing.assert_allclose(values["c_window"], [0.801, 0.802], rtol=1e-12)
+
+
+    def test_holds_and_largest_kinetic_energy(self):
+        # a rearrangement in cycle 2 (a hold of 50 samples inside its unloading) and one at
+        # the very start of cycle 3; E_k = 1e-4·n with a spike of 5e-3 during the first hold
+        s = path([10.0, -10.0, 10.0, -10.0, 10.0, -10.0, 10.0])
+        starts = [np.nonzero(s["cycle"] == n)[0][0] for n in (2, 3)]
+        s["branch"][starts[0] + 100:starts[0] + 150] = HOLD
+        s["branch"][starts[1]:starts[1] + 20] = HOLD
+        s["ek"] = 1e-4 * s["cycle"]
+        s["ek"][starts[0] + 120] = 5e-3
+        for column in ("c_window", "eps_v", "z", "lambda", "stress_ratio", "phi_w", "phi_s"):
+            s[column] = np.tan(np.deg2rad(s["theta"]))
+        n, values = long_cycling.per_cycle(s)
+        np.testing.assert_array_equal(values["holds"], [0, 1, 1])
+        np.testing.assert_allclose(values["ek_max"], [1e-4, 5e-3, 3e-4], rtol=1e-12)
+        self.assertEqual(long_cycling.hold_count(np.array([HOLD, HOLD, 1, HOLD, 1])), 2)
+        self.assertEqual(long_cycling.hold_count(np.array([], dtype=float)), 0)
+
+
+class LongCyclingStudy(unittest.TestCase):
+    def test_fits_of_the_mean_and_of_each_pile(self):
+        # 3 piles of 12 cycles at 10° with ε_V = −b_k ln n at +θ_rev, b_k = 1e-3 (1 + 0.1 k):
+        # each pile's log fit returns its b_k, the mean's returns 1.1e-3, the spread line
+        # their mean 1.1e-3 ± 1e-4 (the sample std of 1.0, 1.1, 1.2 times 1e-3); Φ^w
+        # switching 3° after each reversal: W = 14° every cycle
+        targets = [10.0, -10.0] * 12 + [10.0]
+        def run(k):
+            s = switching_series(10.0, 3.0, 40.0, k, targets)
+            n = np.maximum(s["cycle"], 1)
+            s["eps_v"] = -1e-3 * (1 + 0.1 * k) * np.log(n)
+            s["c_window"] = 0.80 + 1e-3 * np.log(n)
+            for column in ("z", "lambda", "ek", "stress_ratio"):
+                s[column] = np.tan(np.deg2rad(s["theta"]))
+            return Run(dir="", series=s, config_text="",
+                       summary={"pile": k, "protocol": "cycle10x12", "status": "complete"})
+        ensemble = Ensemble(dir="synthetic", by_protocol={"cycle10x12": [run(k)
+                                                                          for k in range(3)]})
+        with tempfile.TemporaryDirectory() as out:
+            lines = long_cycling.run_study([ensemble], out)
+            for name in ("long_cycle10x12.png", "long_cycling_amplitudes.png"):
+                self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+            with open(os.path.join(out, "long_cycling_fits.csv")) as handle:
+                rows = [r for r in csv.DictReader(handle) if r["quantity"] == "eps_v"]
+            with open(os.path.join(out, "long_cycling.csv")) as handle:
+                cycles = list(csv.DictReader(handle))
+        self.assertEqual([int(r["cycle"]) for r in cycles], list(range(1, 13)))
+        for r in cycles:
+            self.assertAlmostEqual(float(r["phi_w_width_mean"]), 14.0, delta=0.02)
+        self.assertEqual([r["pile"] for r in rows], ["mean", "0", "1", "2"])
+        for r, b in zip(rows, (-1.1e-3, -1.0e-3, -1.1e-3, -1.2e-3)):
+            self.assertAlmostEqual(float(r["log_b"]), b, delta=1e-15)
+            self.assertLess(float(r["log_rms"]), 1e-15)
+        self.assertIn("3 piles: b -0.0011 ± 0.0001;", lines[3])
 
 
 class StudyFiles(unittest.TestCase):
