@@ -14,6 +14,8 @@ laws of slow compaction (the piles' fits give the laws' spread):
   least squares on a (τ, β) grid (τ from TAU_RANGE cycles on a log scale, β in BETA_RANGE),
   refined REFINE times on a grid of ±SPAN cells around the best point (a cell shrinks 4× a
   round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost it).
+The log law's b over each half of ln n (early: n ≤ √n_max, late: n ≥ √n_max) says whether
+the compaction slows faster than logarithmically (late < early) without any fitted law.
 The law with the smaller rms residual describes the approach to saturation better; y_∞ is
 the saturated value if the stretched exponential wins. A (τ, β) on the edge of the ranges
 (`se_at_bound`) means the data do not determine the law (too few cycles, a decay within the
@@ -137,11 +139,24 @@ def at_bound(tau, beta, relative=1e-6):
     return near(tau, TAU_RANGE) or near(beta, BETA_RANGE)
 
 
+def half_slopes(n, y):
+    """b of the log law over each half of ln n (n ≤ √n_max and n ≥ √n_max): a pure log law
+    has equal halves; a late half smaller than the early one is compaction slowing towards
+    saturation faster than logarithmically. NaN below 2 cycles a half."""
+    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
+    split = math.sqrt(n[-1])
+    halves = (n <= split, n >= split)
+    return tuple(fit_log(n[h], y[h])[1] if np.count_nonzero(h) >= 2 else math.nan
+                 for h in halves)
+
+
 def fit_row(name, n, y):
     y1, b, rms_log = fit_log(n, y)
+    b_early, b_late = half_slopes(n, y)
     y_inf, amp, tau, beta, rms_se = fit_stretched(n, y)
     return {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
-            "log_rms": rms_log, "se_y_inf": y_inf, "se_A": amp, "se_tau": tau, "se_beta": beta,
+            "log_rms": rms_log, "log_b_early": b_early, "log_b_late": b_late,
+            "se_y_inf": y_inf, "se_A": amp, "se_tau": tau, "se_beta": beta,
             "se_rms": rms_se, "se_at_bound": at_bound(tau, beta),
             "better": "stretched" if rms_se < rms_log else "log"}
 
@@ -229,11 +244,15 @@ def fit_lines(protocol, rows):
                      f"A {mean['se_A']:.4g} tau {mean['se_tau']:.4g} beta "
                      f"{mean['se_beta']:.3g} (rms {mean['se_rms']:.2g}"
                      f"{', at the grid bound' if mean['se_at_bound'] else ''}); better: "
-                     f"{mean['better']}")
+                     f"{mean['better']}; b early {mean['log_b_early']:.4g} late "
+                     f"{mean['log_b_late']:.4g}")
         spread = {key: describe([r[key] for r in piles])
-                  for key in ("log_b", "se_tau", "se_beta", "se_y_inf")}
+                  for key in ("log_b", "log_b_early", "log_b_late", "se_tau", "se_beta",
+                              "se_y_inf")}
         lines.append(f"  {len(piles)} piles: b {spread['log_b'].mean:.4g} ± "
-                     f"{spread['log_b'].std:.2g}; tau {spread['se_tau'].min:.3g}"
+                     f"{spread['log_b'].std:.2g} (early {spread['log_b_early'].mean:.4g} ± "
+                     f"{spread['log_b_early'].std:.2g}, late {spread['log_b_late'].mean:.4g} ± "
+                     f"{spread['log_b_late'].std:.2g}); tau {spread['se_tau'].min:.3g}"
                      f"..{spread['se_tau'].max:.3g}; beta {spread['se_beta'].mean:.3g} ± "
                      f"{spread['se_beta'].std:.2g}; y_inf {spread['se_y_inf'].mean:.5g} ± "
                      f"{spread['se_y_inf'].std:.2g}; stretched better in "

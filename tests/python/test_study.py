@@ -353,6 +353,17 @@ class CompactionFits(unittest.TestCase):
         self.assertAlmostEqual(y1, 0.80, places=12)
         self.assertAlmostEqual(b, 0.002, places=12)
         self.assertLess(rms, 1e-12)
+        # the halves of ln n (split at √100 = 10): the same b for a log law, b₁ and b₂ for a
+        # law whose slope in ln n changes from b₁ to b₂ at n = 10
+        early, late = long_cycling.half_slopes(self.n, 0.80 + 0.002 * np.log(self.n))
+        self.assertAlmostEqual(early, 0.002, places=12)
+        self.assertAlmostEqual(late, 0.002, places=12)
+        log_n = np.log(self.n)
+        kinked = np.where(self.n <= 10, -2e-3 * log_n, -2e-3 * math.log(10)
+                          - 5e-4 * (log_n - math.log(10)))
+        early, late = long_cycling.half_slopes(self.n, kinked)
+        self.assertAlmostEqual(early, -2e-3, places=12)
+        self.assertAlmostEqual(late, -5e-4, places=12)
 
     def test_stretched_exponential(self):
         # noise-free data: the grid, refined 14 times by 4 per axis, resolves ln τ to ~1e-9
@@ -468,7 +479,8 @@ class LongCyclingStudy(unittest.TestCase):
         for r, b in zip(rows, (-1.1e-3, -1.0e-3, -1.1e-3, -1.2e-3)):
             self.assertAlmostEqual(float(r["log_b"]), b, delta=1e-15)
             self.assertLess(float(r["log_rms"]), 1e-15)
-        self.assertIn("3 piles: b -0.0011 ± 0.0001;", lines[3])
+        self.assertIn("3 piles: b -0.0011 ± 0.0001 (early -0.0011 ± 0.0001, late -0.0011 ± "
+                      "0.0001);", lines[3])
 
 
 class StudyFiles(unittest.TestCase):
