@@ -10,21 +10,25 @@ its loading), the largest E_k of the cycle and its number of rearrangements (hol
 rotation, SPEC §4). The ensemble means of C(n) and ε_V(n), and each pile's, are fitted by two
 laws of slow compaction (the piles' fits give the laws' spread):
 - logarithmic: y(n) = y_1 + b ln n (linear least squares, exact);
-- stretched exponential: y(n) = y_∞ + A exp(−(n/τ)^β), linear in (y_∞, A) for fixed (τ, β):
-  least squares on a (τ, β) grid (τ from TAU_RANGE cycles on a log scale, β in BETA_RANGE),
-  refined REFINE times on a grid of ±SPAN cells around the best point (a cell shrinks 4× a
-  round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost it).
+- stretched exponential: y(n) = y_∞ + A exp(−(n/τ)^β);
+- inverse logarithmic (Knight et al., Phys. Rev. E 51, 3957 (1995), for tapped grains):
+  y(n) = y_∞ + A / (1 + B ln(1 + n/τ)), saturating as slowly as 1/ln n.
+Both are linear in (y_∞, A) for fixed (p, q) = (τ, β) or (B, τ): least squares on a (p, q)
+grid (τ from TAU_RANGE cycles and B from KNIGHT_B_RANGE on a log scale, β in BETA_RANGE),
+refined REFINE times on a grid of ±SPAN cells around the best point (a cell shrinks 4× a
+round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost it).
 The log law's b over each half of ln n (early: n ≤ √n_max, late: n ≥ √n_max) says whether
 the compaction slows faster than logarithmically (late < early) without any fitted law.
-The law with the smaller rms residual describes the approach to saturation better; y_∞ is
-the saturated value if the stretched exponential wins. A (τ, β) on the edge of the ranges
-(`se_at_bound`) means the data do not determine the law (too few cycles, a decay within the
+The law with the smallest rms residual (`better`; the two saturating laws have four parameters
+each, the log law two) describes the approach to saturation best; y_∞ is the saturated value
+if a saturating law wins. Parameters on the edge of the ranges (`*_at_bound`) mean the data do not determine the law (too few cycles, a decay within the
 first cycle, a step); a τ beyond the cycles run means saturation is not reached and y_∞ is
 an extrapolation.
 """
 
 import math
 import os
+from dataclasses import dataclass
 
 import matplotlib
 
@@ -40,6 +44,7 @@ from .study import rotation_segments, write_rows  # noqa: E402
 
 MIN_CYCLES = 3  # a protocol is "long cycling" with at least this many cycles
 TAU_RANGE = (0.1, 1e4)  # τ grid [cycles]
+KNIGHT_B_RANGE = (1e-3, 1e3)  # B grid of the inverse-log law [-]
 BETA_RANGE = (0.05, 2.0)  # β grid [-]
 GRID = 81  # points per axis of the (τ, β) grid
 REFINE = 14  # refinements of the grid around the best point ...
@@ -97,9 +102,37 @@ def fit_log(n, y):
     return float(y1), float(b), rms
 
 
-def _linear_fits(n, y, tau, beta):
-    """Least squares of y = y_∞ + A e for every (τ, β) (arrays of one shape): (SSR, y_∞, A)."""
-    e = np.exp(-(n[:, None] / tau.ravel()[None, :]) ** beta.ravel()[None, :])
+@dataclass(frozen=True)
+class Law:
+    """y = y_∞ + A e(n; p, q): linear in (y_∞, A) for fixed (p, q), fitted on a (p, q) grid
+    (module docstring); an axis in `log_axes` is gridded on a log scale."""
+
+    name: str  # prefix of its columns
+    label: str
+    params: tuple  # names of (p, q)
+    basis: object  # (n, p, q) broadcast -> e
+    p_range: tuple
+    q_range: tuple
+    log_axes: tuple  # (p on a log scale, q on a log scale)
+
+    def curve(self, row, n):
+        """The law with the parameters of a fit row, at n."""
+        p, q = (row[f"{self.name}_{k}"] for k in self.params)
+        return row[f"{self.name}_y_inf"] + row[f"{self.name}_A"] * self.basis(n, p, q)
+
+
+STRETCHED = Law("se", "stretched", ("tau", "beta"),
+                lambda n, tau, beta: np.exp(-(n / tau) ** beta), TAU_RANGE, BETA_RANGE,
+                (True, False))
+KNIGHT = Law("knight", "inverse log", ("B", "tau"),
+             lambda n, b, tau: 1.0 / (1.0 + b * np.log1p(n / tau)), KNIGHT_B_RANGE, TAU_RANGE,
+             (True, True))
+LAWS = (STRETCHED, KNIGHT)
+
+
+def _linear_fits(n, y, e):
+    """Least squares of y = y_∞ + A e for every column of e (samples × grid points):
+    (SSR, y_∞, A), one value a column."""
     e_mean, y_mean = e.mean(axis=0), y.mean()
     var_e = ((e - e_mean) ** 2).sum(axis=0)
     cov = ((e - e_mean) * (y - y_mean)[:, None]).sum(axis=0)
@@ -107,23 +140,31 @@ def _linear_fits(n, y, tau, beta):
         amp = np.where(var_e > 0, cov / var_e, 0.0)
     y_inf = y_mean - amp * e_mean
     ssr = ((y[:, None] - y_inf - amp * e) ** 2).sum(axis=0)
-    return ssr.reshape(tau.shape), y_inf.reshape(tau.shape), amp.reshape(tau.shape)
+    return ssr, y_inf, amp
+
+
+def fit_law(n, y, law):
+    """(y_∞, A, p, q, rms) of `law` (module docstring)."""
+    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
+    ranges = [np.log(r) if log else np.asarray(r, dtype=float)
+              for r, log in zip((law.p_range, law.q_range), law.log_axes)]
+    axes = [np.linspace(*r, GRID) for r in ranges]
+    for _ in range(REFINE + 1):
+        u, v = np.meshgrid(*axes, indexing="ij")
+        p, q = (np.exp(a) if log else a for a, log in zip((u, v), law.log_axes))
+        ssr, y_inf, amp = _linear_fits(n, y, law.basis(n[:, None], p.ravel()[None, :],
+                                                       q.ravel()[None, :]))
+        best = int(np.nanargmin(ssr))
+        i, j = np.unravel_index(best, u.shape)
+        axes = [np.linspace(*_within(a[k], SPAN * (a[1] - a[0]), r), 25)
+                for a, k, r in zip(axes, (i, j), ranges)]
+    return (float(y_inf[best]), float(amp[best]), float(p[i, j]), float(q[i, j]),
+            float(math.sqrt(ssr[best] / n.size)))
 
 
 def fit_stretched(n, y):
-    """(y_∞, A, τ, β, rms) of y = y_∞ + A exp(−(n/τ)^β) (module docstring)."""
-    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
-    log_tau = np.linspace(*np.log(TAU_RANGE), GRID)
-    beta = np.linspace(*BETA_RANGE, GRID)
-    for _ in range(REFINE + 1):
-        lt, bb = np.meshgrid(log_tau, beta, indexing="ij")
-        ssr, y_inf, amp = _linear_fits(n, y, np.exp(lt), bb)
-        i, j = np.unravel_index(np.nanargmin(ssr), ssr.shape)
-        dl, db = log_tau[1] - log_tau[0], beta[1] - beta[0]
-        log_tau = np.linspace(*_within(log_tau[i], SPAN * dl, np.log(TAU_RANGE)), 25)
-        beta = np.linspace(*_within(beta[j], SPAN * db, BETA_RANGE), 25)
-    return (float(y_inf[i, j]), float(amp[i, j]), float(math.exp(lt[i, j])), float(bb[i, j]),
-            float(math.sqrt(ssr[i, j] / n.size)))
+    """(y_∞, A, τ, β, rms) of y = y_∞ + A exp(−(n/τ)^β)."""
+    return fit_law(n, y, STRETCHED)
 
 
 def _within(centre, half, bounds):
@@ -131,12 +172,12 @@ def _within(centre, half, bounds):
     return max(centre - half, bounds[0]), min(centre + half, bounds[1])
 
 
-def at_bound(tau, beta, relative=1e-6):
-    """Whether a fitted (τ, β) lies on the edge of the grid's ranges: the law is then not
+def at_bound(p, q, law=STRETCHED, relative=1e-6):
+    """Whether fitted parameters lie on the edge of the law's grid ranges: the law is then not
     determined by the data (e.g. a decay within the first cycle, or no curvature)."""
     def near(x, bounds):
         return any(abs(x - b) <= relative * abs(b) for b in bounds)
-    return near(tau, TAU_RANGE) or near(beta, BETA_RANGE)
+    return near(p, law.p_range) or near(q, law.q_range)
 
 
 def half_slopes(n, y):
@@ -153,12 +194,17 @@ def half_slopes(n, y):
 def fit_row(name, n, y):
     y1, b, rms_log = fit_log(n, y)
     b_early, b_late = half_slopes(n, y)
-    y_inf, amp, tau, beta, rms_se = fit_stretched(n, y)
-    return {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
-            "log_rms": rms_log, "log_b_early": b_early, "log_b_late": b_late,
-            "se_y_inf": y_inf, "se_A": amp, "se_tau": tau, "se_beta": beta,
-            "se_rms": rms_se, "se_at_bound": at_bound(tau, beta),
-            "better": "stretched" if rms_se < rms_log else "log"}
+    row = {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
+           "log_rms": rms_log, "log_b_early": b_early, "log_b_late": b_late}
+    rms = {"log": rms_log}
+    for law in LAWS:
+        y_inf, amp, p_fit, q_fit, rms[law.label] = fit_law(n, y, law)
+        p, q = law.params
+        row.update({f"{law.name}_y_inf": y_inf, f"{law.name}_A": amp, f"{law.name}_{p}": p_fit,
+                    f"{law.name}_{q}": q_fit, f"{law.name}_rms": rms[law.label],
+                    f"{law.name}_at_bound": at_bound(p_fit, q_fit, law)})
+    row["better"] = min(rms, key=rms.get)
+    return row
 
 
 def long_protocols(ensemble):
@@ -177,9 +223,10 @@ def _figure(path, protocol, n, means, stds, fits):
         f = fits[name]
         ax.plot(fine, (f["log_y1"] + f["log_b"] * np.log(fine)) * scale, "-",
                 label=f"log: b = {f['log_b']:.3g}, rms {f['log_rms']:.2g}")
-        law = f["se_y_inf"] + f["se_A"] * np.exp(-(fine / f["se_tau"]) ** f["se_beta"])
-        ax.plot(fine, law * scale, "--", label=f"stretched: τ = {f['se_tau']:.3g}, "
-                f"β = {f['se_beta']:.2f}, rms {f['se_rms']:.2g}")
+        for law, style in zip(LAWS, ("--", ":")):
+            values = ", ".join(f"{k} = {f[law.name + '_' + k]:.3g}" for k in law.params)
+            ax.plot(fine, law.curve(f, fine) * scale, style,
+                    label=f"{law.label}: {values}, rms {f[law.name + '_rms']:.2g}")
         ax.set_xscale("log")
         ax.set_ylabel(label)
         ax.legend(fontsize=7)
@@ -239,25 +286,25 @@ def fit_lines(protocol, rows):
     for name in FITTED:
         mean = next(r for r in rows if r["quantity"] == name and r["pile"] == "mean")
         piles = [r for r in rows if r["quantity"] == name and r["pile"] != "mean"]
-        lines.append(f"{protocol} {name}: log y1 {mean['log_y1']:.6g} b {mean['log_b']:.4g} "
-                     f"(rms {mean['log_rms']:.2g}); stretched y_inf {mean['se_y_inf']:.6g} "
-                     f"A {mean['se_A']:.4g} tau {mean['se_tau']:.4g} beta "
-                     f"{mean['se_beta']:.3g} (rms {mean['se_rms']:.2g}"
-                     f"{', at the grid bound' if mean['se_at_bound'] else ''}); better: "
-                     f"{mean['better']}; b early {mean['log_b_early']:.4g} late "
-                     f"{mean['log_b_late']:.4g}")
-        spread = {key: describe([r[key] for r in piles])
-                  for key in ("log_b", "log_b_early", "log_b_late", "se_tau", "se_beta",
-                              "se_y_inf")}
-        lines.append(f"  {len(piles)} piles: b {spread['log_b'].mean:.4g} ± "
-                     f"{spread['log_b'].std:.2g} (early {spread['log_b_early'].mean:.4g} ± "
-                     f"{spread['log_b_early'].std:.2g}, late {spread['log_b_late'].mean:.4g} ± "
-                     f"{spread['log_b_late'].std:.2g}); tau {spread['se_tau'].min:.3g}"
-                     f"..{spread['se_tau'].max:.3g}; beta {spread['se_beta'].mean:.3g} ± "
-                     f"{spread['se_beta'].std:.2g}; y_inf {spread['se_y_inf'].mean:.5g} ± "
-                     f"{spread['se_y_inf'].std:.2g}; stretched better in "
-                     f"{sum(r['better'] == 'stretched' for r in piles)}, at the bound in "
-                     f"{sum(bool(r['se_at_bound']) for r in piles)}")
+        spread = {key: describe([r[key] for r in piles]) for key in piles[0]
+                  if key not in ("quantity", "pile", "protocol", "better")}
+        votes = ", ".join(f"{law} {sum(r['better'] == law for r in piles)}"
+                          for law in ("log", *(law.label for law in LAWS)))
+        lines.append(f"{protocol} {name}: better {mean['better']} (piles: {votes})")
+        lines.append("  log: " + ", ".join(
+            f"{k} {mean['log_' + k]:.4g} (piles {spread['log_' + k].mean:.4g} ± "
+            f"{spread['log_' + k].std:.2g})" for k in ("b", "b_early", "b_late"))
+            + f", y1 {mean['log_y1']:.6g}, rms {mean['log_rms']:.2g}")
+        for law in LAWS:
+            key = law.name + "_"
+            params = ", ".join(f"{k} {mean[key + k]:.4g} (piles {spread[key + k].min:.3g}.."
+                               f"{spread[key + k].max:.3g})" for k in law.params)
+            bound = sum(bool(r[key + "at_bound"]) for r in piles)
+            lines.append(f"  {law.label}: y_inf {mean[key + 'y_inf']:.6g} (piles "
+                         f"{spread[key + 'y_inf'].mean:.5g} ± {spread[key + 'y_inf'].std:.2g}),"
+                         f" A {mean[key + 'A']:.4g}, {params}, rms {mean[key + 'rms']:.2g}"
+                         f"{', at the grid bound' if mean[key + 'at_bound'] else ''}"
+                         f" (piles at the bound: {bound})")
     return lines
 
 

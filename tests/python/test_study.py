@@ -377,6 +377,18 @@ class CompactionFits(unittest.TestCase):
         self.assertAlmostEqual(beta, 0.6, delta=6e-4)
         self.assertLess(rms, 1e-7)
 
+    def test_inverse_logarithmic_law(self):
+        # noise-free y = 0.82 − 0.01/(1 + 2 ln(1 + n/5)): back to the same tolerances as the
+        # stretched exponential's (the same grid and refinements)
+        y = 0.82 - 0.01 / (1 + 2.0 * np.log1p(self.n / 5.0))
+        y_inf, amp, b, tau, rms = long_cycling.fit_law(self.n, y, long_cycling.KNIGHT)
+        self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
+        self.assertAlmostEqual(amp, -0.01, delta=1e-6)
+        self.assertAlmostEqual(b, 2.0, delta=2e-3)
+        self.assertAlmostEqual(tau, 5.0, delta=5e-3)
+        self.assertLess(rms, 1e-7)
+        self.assertEqual(long_cycling.fit_row("c", self.n, y)["better"], "inverse log")
+
     def test_bound_flagged(self):
         # a step at n = 50 is the limit β → ∞ of the law: the fit stops at the range's β = 2
         # and says so
@@ -479,8 +491,10 @@ class LongCyclingStudy(unittest.TestCase):
         for r, b in zip(rows, (-1.1e-3, -1.0e-3, -1.1e-3, -1.2e-3)):
             self.assertAlmostEqual(float(r["log_b"]), b, delta=1e-15)
             self.assertLess(float(r["log_rms"]), 1e-15)
-        self.assertIn("3 piles: b -0.0011 ± 0.0001 (early -0.0011 ± 0.0001, late -0.0011 ± "
-                      "0.0001);", lines[3])
+        self.assertEqual(lines[4], "cycle10x12 eps_v: better log (piles: log 3, stretched 0, "
+                         "inverse log 0)")
+        self.assertIn("  log: b -0.0011 (piles -0.0011 ± 0.0001), b_early -0.0011 (piles "
+                      "-0.0011 ± 0.0001), b_late -0.0011 (piles -0.0011 ± 0.0001)", lines[5])
 
 
 class StudyFiles(unittest.TestCase):
