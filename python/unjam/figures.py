@@ -58,7 +58,7 @@ def _angles(ctx):
     return PAPER_THETA_R, PAPER_THETA_A, False
 
 
-def _break_wraps(y, axial):
+def break_wraps(y, axial):
     """y with NaN inserted where a direction wraps by more than 90° between samples."""
     if not axial or y.size < 2:
         return y
@@ -77,7 +77,7 @@ def plot_branches(ax, x, y, pieces, color, axial=False, start=0):
         lo = max(piece.start - 1, start, 0)
         part = slice(lo, piece.stop)
         style = "-" if piece.branch == LOADING else "--"
-        ax.plot(x[part], _break_wraps(y[part], axial), style, color=color)
+        ax.plot(x[part], break_wraps(y[part], axial), style, color=color)
 
 
 def mark_initial(ax, x, y, color="black"):

@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .aggregate import describe  # noqa: E402
-from .figures import _break_wraps  # noqa: E402
+from .figures import break_wraps  # noqa: E402
 from .single_piles import axial_angle, smooth_axial  # noqa: E402
 from .study import rotation_segments  # noqa: E402
 
@@ -142,7 +142,7 @@ def loops_figure(path, column, rows, curves_by_rev):
         for n, (theta, angle, theta_s) in enumerate(curves_by_rev[rev][column]):
             style = "--" if theta[-1] < theta[0] else "-"
             color = f"C{n}"
-            ax.plot(theta, _break_wraps(angle, True), style, color=color, linewidth=0.9)
+            ax.plot(theta, break_wraps(angle, True), style, color=color, linewidth=0.9)
             if math.isfinite(theta_s):
                 ax.axvline(theta_s, color=color, linewidth=0.5, linestyle=":")
         ax.set_title(f"θ_rev = {rev:g}°: W = {row[f'{column}_width_mean']:.1f} ± "

@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .aggregate import aggregate_protocol, align, describe, wrap_axial  # noqa: E402
-from .figures import _break_wraps  # noqa: E402
+from .figures import break_wraps  # noqa: E402
 from .study import mean_std_text, reversals, rotation_segments, smooth_along  # noqa: E402
 from .study import write_rows  # noqa: E402
 
@@ -180,7 +180,7 @@ def _pile_figure(path, title, runs, curve):
         series = [run.series for run in runs] + [{**curve.index, **curve.mean}]
         for k, s in enumerate(series):
             if column == "phi_w":
-                y = _break_wraps(axial_angle(*smooth_axial(s["theta_g"], s[column],
+                y = break_wraps(axial_angle(*smooth_axial(s["theta_g"], s[column],
                                                            PHI_SMOOTH)), True)
             else:
                 y = smooth_along(s["theta_g"], s[column], WINDOW)
