@@ -527,10 +527,6 @@ class StudyFiles(unittest.TestCase):
         self.assertEqual(self.load("long_cycling.toml")["base"], "paper")
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 class RateStudy(unittest.TestCase):
     """rate_study's comparisons, on numbers whose answers are worked out by hand."""
 
@@ -584,3 +580,7 @@ class RateStudy(unittest.TestCase):
         self.assertEqual(lines[2], "| θ_a [°] | 21 ± 1.5 | **25 ± 1** (n = 6) |")
         # a count as an integer; no cell where a setting lacks the quantity
         self.assertEqual(lines[3], "| unconverged steps | 3 |  |")
+
+
+if __name__ == "__main__":
+    unittest.main()
