@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
+#include <limits>
 
 #include "progress.hpp"
 #include "terminal_line.hpp"
@@ -50,6 +52,17 @@ double run_fraction_done(const std::filesystem::path& run_dir) {
   return 0.0;
 }
 
+double ensemble_eta_seconds(double elapsed, int runs_left, double done_worked,
+                            const std::vector<RunShare>& running) {
+  double worked = done_worked, left = runs_left;
+  for (const RunShare& r : running) {
+    worked += std::max(r.now - r.at_start, 0.0);  // a resumed run restarts behind its last line
+    left -= r.now;
+  }
+  if (worked <= 0.02) return std::numeric_limits<double>::quiet_NaN();
+  return std::max(left, 0.0) * elapsed / worked;
+}
+
 EnsembleProgress::EnsembleProgress(const std::filesystem::path& log_file, int total,
                                    double interval_seconds, bool quiet)
     : log_(log_file, std::ios::app),
@@ -90,30 +103,32 @@ void EnsembleProgress::skipped(const std::string& name) {
 
 void EnsembleProgress::started(const std::string& name, const std::filesystem::path& run_dir) {
   std::lock_guard lock(mutex_);
-  running_[name] = run_dir;
+  running_[name] = {run_dir, run_fraction_done(run_dir)};
   event(fmt::format("{} started ({})", name, run_dir.string()));
 }
 
 void EnsembleProgress::ended(const std::string& name, const std::string& how) {
   std::lock_guard lock(mutex_);
-  running_.erase(name);
+  if (const auto it = running_.find(name); it != running_.end()) {
+    if (how == "complete") done_worked_ += 1.0 - it->second.at_start;
+    running_.erase(it);
+  }
   if (how == "complete") ++done_;
   if (how == "failed") ++failed_;
   event(fmt::format("[{}/{}] {} {}", done_ + skipped_, total_, name, how));
 }
 
 std::string EnsembleProgress::status_line() {
-  double active = 0;
+  std::vector<RunShare> shares;
   std::string runs;
-  for (const auto& [name, dir] : running_) {
-    const double f = run_fraction_done(dir);
-    active += f;
-    runs += fmt::format(" {} {:.0f}%", name, 100 * f);
+  for (const auto& [name, run] : running_) {
+    shares.push_back({run.at_start, run_fraction_done(run.dir)});
+    runs += fmt::format(" {} {:.0f}%", name, 100 * shares.back().now);
   }
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double worked = done_ + active;  // runs' worth of work in this session
-  const double left = total_ - skipped_ - failed_ - worked;
-  const std::string eta = worked > 0.02 ? human_duration(left * elapsed / worked) : "?";
+  const double seconds =
+      ensemble_eta_seconds(elapsed, total_ - skipped_ - failed_ - done_, done_worked_, shares);
+  const std::string eta = std::isnan(seconds) ? "?" : human_duration(seconds);
   return fmt::format("ensemble {}/{} runs done, ETA {}; running:{}", done_ + skipped_, total_, eta,
                      runs.empty() ? " none" : runs);
 }

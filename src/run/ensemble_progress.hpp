@@ -6,7 +6,9 @@
 //
 // The ETA counts work in runs, a run in progress by its fraction of steps, and divides what is
 // left by the rate over the whole session: runs differ tenfold in length (a deposition, a
-// θ_rev = 18° cycle), so a rate over the last runs alone swings as much.
+// θ_rev = 18° cycle), so a rate over the last runs alone swings as much. A resumed run counts
+// only what it does in this session (from the fraction its log showed when it started), or a
+// resumption's first minutes would look like hours of work done.
 #pragma once
 
 #include <chrono>
@@ -17,6 +19,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace unjam {
 
@@ -46,7 +49,12 @@ class EnsembleProgress {
   bool quiet_, terminal_;
   Clock::time_point start_ = Clock::now();
   int done_ = 0, skipped_ = 0, failed_ = 0;
-  std::map<std::string, std::filesystem::path> running_;
+  struct Running {
+    std::filesystem::path dir;
+    double at_start;  // fraction done when it started (a resumed run's earlier sessions)
+  };
+  std::map<std::string, Running> running_;
+  double done_worked_ = 0;  // runs' worth of this session's work in the runs it completed
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
@@ -56,5 +64,17 @@ class EnsembleProgress {
 // Fraction [0, 1] of the run in `run_dir` done, from the last progress line of its log.txt;
 // 0 when it has none yet.
 double run_fraction_done(const std::filesystem::path& run_dir);
+
+// A run in progress: the fraction done when this session started it, and now.
+struct RunShare {
+  double at_start, now;
+};
+
+// Seconds left of an ensemble session `elapsed` seconds old: the work left (`runs_left` runs not
+// complete, less the running ones' fractions done) over the rate of this session's work
+// (`done_worked` runs' worth in the runs it completed, plus each running one's progress since it
+// started). NaN until 2 % of a run has been worked.
+double ensemble_eta_seconds(double elapsed, int runs_left, double done_worked,
+                            const std::vector<RunShare>& running);
 
 }  // namespace unjam
