@@ -213,13 +213,15 @@ def long_protocols(ensemble):
             and np.nanmax(runs[0].series["cycle"]) >= MIN_CYCLES}
 
 
-def _figure(path, protocol, n, means, stds, fits):
+def _figure(path, protocol, n, stacked, means, stds, fits):
     fig, axes = plt.subplots(2, 3, figsize=(16, 7.5))
     fine = np.geomspace(1, n[-1], 200)
     for ax, name, label, scale in ((axes[0, 0], "c_window", "C", 1.0),
                                    (axes[0, 1], "eps_v", r"$\varepsilon_V$ [$10^{-3}$]", 1e3)):
-        ax.errorbar(n, means[name] * scale, np.nan_to_num(stds[name]) * scale, fmt="o",
-                    markersize=3, capsize=2, label="mean over piles")
+        for k, pile in enumerate(stacked[name]):
+            ax.plot(n, pile * scale, "-", color="0.6", linewidth=0.7,
+                    label="each pile" if k == 0 else None)
+        ax.plot(n, means[name] * scale, "o", markersize=3, label="mean over piles")
         f = fits[name]
         ax.plot(fine, (f["log_y1"] + f["log_b"] * np.log(fine)) * scale, "-",
                 label=f"log: b = {f['log_b']:.3g}, rms {f['log_rms']:.2g}")
@@ -351,7 +353,8 @@ def run_study(ensembles, out):
         rows = protocol_fits(protocol, runs, n, stacked, means)
         fit_rows += rows
         fits = {r["quantity"]: r for r in rows if r["pile"] == "mean"}
-        _figure(os.path.join(out, f"long_{protocol}.png"), protocol, n, means, stds, fits)
+        _figure(os.path.join(out, f"long_{protocol}.png"), protocol, n, stacked, means, stds,
+                fits)
         curves[protocol] = (n, means, stds)
         lines += fit_lines(protocol, rows)
     if not cycle_rows:
