@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -15,6 +16,7 @@
 #include "interrupt.hpp"
 #include "run.hpp"
 #include "run_directory.hpp"
+#include "run_loop.hpp"
 
 namespace unjam {
 namespace {
@@ -92,10 +94,12 @@ EnsembleOutcome run_ensemble(const EnsembleSpec& spec, const std::filesystem::pa
                              const EnsembleOptions& o) {
   const auto chains = plan_ensemble(spec, ensemble_base_config(spec));
   const std::vector<std::size_t> mine = chains_of_rank(chains.size(), o.rank, o.ranks);
-  std::size_t runs = 0;
-  for (std::size_t k : mine) runs += chains[k].size();
+  std::map<std::string, double> steps;
+  for (std::size_t k : mine)
+    for (const EnsembleRun& run : chains[k])
+      steps[run.name] = static_cast<double>(expected_steps(run_segments(run.config)));
   const std::string log_name = o.rank == 0 ? "log.txt" : fmt::format("log-rank{}.txt", o.rank);
-  EnsembleProgress progress(dir / log_name, static_cast<int>(runs),
+  EnsembleProgress progress(dir / log_name, std::move(steps),
                             ensemble_base_config(spec).output.progress_seconds, !o.progress);
   EnsembleOutcome outcome;
   std::mutex mutex;

@@ -52,26 +52,31 @@ double run_fraction_done(const std::filesystem::path& run_dir) {
   return 0.0;
 }
 
-double ensemble_eta_seconds(double elapsed, int runs_left, double done_worked,
+double ensemble_eta_seconds(double elapsed, double steps_left, double done_worked,
                             const std::vector<RunShare>& running) {
-  double worked = done_worked, left = runs_left;
+  double worked = done_worked, left = steps_left;
   for (const RunShare& r : running) {
-    worked += std::max(r.now - r.at_start, 0.0);  // a resumed run restarts behind its last line
-    left -= r.now;
+    // a resumed run restarts from its checkpoint, behind its log's last line
+    worked += r.steps * std::max(r.now - r.at_start, 0.0);
+    left -= r.steps * r.now;
   }
-  if (worked <= 0.02) return std::numeric_limits<double>::quiet_NaN();
-  return std::max(left, 0.0) * elapsed / worked;
+  left = std::max(left, 0.0);
+  if (worked <= 0) return std::numeric_limits<double>::quiet_NaN();
+  return left * elapsed / worked;
 }
 
-EnsembleProgress::EnsembleProgress(const std::filesystem::path& log_file, int total,
-                                   double interval_seconds, bool quiet)
+EnsembleProgress::EnsembleProgress(const std::filesystem::path& log_file,
+                                   std::map<std::string, double> steps, double interval_seconds,
+                                   bool quiet)
     : log_(log_file, std::ios::app),
-      total_(total),
+      steps_(std::move(steps)),
+      total_(static_cast<int>(steps_.size())),
       interval_(interval_seconds),
       quiet_(quiet),
       terminal_(!quiet && stderr_is_terminal()) {
+  for (const auto& [name, n] : steps_) steps_left_ += n;
   std::lock_guard lock(mutex_);
-  event(fmt::format("ensemble: {} runs in this share", total));
+  event(fmt::format("ensemble: {} runs in this share", total_));
   thread_ = std::thread([this] { monitor(); });
 }
 
@@ -98,6 +103,7 @@ void EnsembleProgress::event(const std::string& text) {
 void EnsembleProgress::skipped(const std::string& name) {
   std::lock_guard lock(mutex_);
   ++skipped_;
+  steps_left_ -= steps_[name];
   event(fmt::format("[{}/{}] {} already complete", done_ + skipped_, total_, name));
 }
 
@@ -110,9 +116,10 @@ void EnsembleProgress::started(const std::string& name, const std::filesystem::p
 void EnsembleProgress::ended(const std::string& name, const std::string& how) {
   std::lock_guard lock(mutex_);
   if (const auto it = running_.find(name); it != running_.end()) {
-    if (how == "complete") done_worked_ += 1.0 - it->second.at_start;
+    if (how == "complete") done_worked_ += steps_[name] * (1.0 - it->second.at_start);
     running_.erase(it);
   }
+  if (how != "interrupted") steps_left_ -= steps_[name];
   if (how == "complete") ++done_;
   if (how == "failed") ++failed_;
   event(fmt::format("[{}/{}] {} {}", done_ + skipped_, total_, name, how));
@@ -122,12 +129,11 @@ std::string EnsembleProgress::status_line() {
   std::vector<RunShare> shares;
   std::string runs;
   for (const auto& [name, run] : running_) {
-    shares.push_back({run.at_start, run_fraction_done(run.dir)});
+    shares.push_back({steps_[name], run.at_start, run_fraction_done(run.dir)});
     runs += fmt::format(" {} {:.0f}%", name, 100 * shares.back().now);
   }
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double seconds =
-      ensemble_eta_seconds(elapsed, total_ - skipped_ - failed_ - done_, done_worked_, shares);
+  const double seconds = ensemble_eta_seconds(elapsed, steps_left_, done_worked_, shares);
   const std::string eta = std::isnan(seconds) ? "?" : human_duration(seconds);
   return fmt::format("ensemble {}/{} runs done, ETA {}; running:{}", done_ + skipped_, total_, eta,
                      runs.empty() ? " none" : runs);

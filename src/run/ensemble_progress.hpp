@@ -4,11 +4,12 @@
 // a line every `interval` seconds. Each run's start and end is a line of its own, and everything
 // also goes to the ensemble's log file (DIR/log.txt).
 //
-// The ETA counts work in runs, a run in progress by its fraction of steps, and divides what is
-// left by the rate over the whole session: runs differ tenfold in length (a deposition, a
-// θ_rev = 18° cycle), so a rate over the last runs alone swings as much. A resumed run counts
-// only what it does in this session (from the fraction its log showed when it started), or a
-// resumption's first minutes would look like hours of work done.
+// The ETA counts work in steps, each run by its expected length (expected_steps, given by the
+// caller) and a run in progress by its fraction of steps, and divides what is left by the rate
+// over the whole session: runs differ a hundredfold in length (a deposition, a θ_rev = 18°
+// cycle), so a count of runs, or a rate over the last runs alone, swings as much. A resumed run
+// counts only what it does in this session (from the fraction its log showed when it started),
+// or a resumption's first minutes would look like hours of work done.
 #pragma once
 
 #include <chrono>
@@ -25,9 +26,10 @@ namespace unjam {
 
 class EnsembleProgress {
  public:
-  // `total` runs in this rank's share; `quiet` = nothing on stderr (the log file still).
-  EnsembleProgress(const std::filesystem::path& log_file, int total, double interval_seconds,
-                   bool quiet);
+  // `steps`: the expected steps of each run of this rank's share, by name; `quiet` = nothing on
+  // stderr (the log file still).
+  EnsembleProgress(const std::filesystem::path& log_file, std::map<std::string, double> steps,
+                   double interval_seconds, bool quiet);
   ~EnsembleProgress();
   EnsembleProgress(const EnsembleProgress&) = delete;
   EnsembleProgress& operator=(const EnsembleProgress&) = delete;
@@ -44,7 +46,9 @@ class EnsembleProgress {
   std::string status_line();  // caller holds mutex_
 
   std::ofstream log_;
+  std::map<std::string, double> steps_;
   int total_;
+  double steps_left_ = 0;  // expected steps of the runs neither complete nor failed
   double interval_;
   bool quiet_, terminal_;
   Clock::time_point start_ = Clock::now();
@@ -54,7 +58,7 @@ class EnsembleProgress {
     double at_start;  // fraction done when it started (a resumed run's earlier sessions)
   };
   std::map<std::string, Running> running_;
-  double done_worked_ = 0;  // runs' worth of this session's work in the runs it completed
+  double done_worked_ = 0;  // steps of this session's work in the runs it completed
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
@@ -65,16 +69,16 @@ class EnsembleProgress {
 // 0 when it has none yet.
 double run_fraction_done(const std::filesystem::path& run_dir);
 
-// A run in progress: the fraction done when this session started it, and now.
+// A run in progress: its expected steps, its fraction done when this session started it, and now.
 struct RunShare {
-  double at_start, now;
+  double steps, at_start, now;
 };
 
-// Seconds left of an ensemble session `elapsed` seconds old: the work left (`runs_left` runs not
-// complete, less the running ones' fractions done) over the rate of this session's work
-// (`done_worked` runs' worth in the runs it completed, plus each running one's progress since it
-// started). NaN until 2 % of a run has been worked.
-double ensemble_eta_seconds(double elapsed, int runs_left, double done_worked,
+// Seconds left of an ensemble session `elapsed` seconds old: the work left (`steps_left`, the
+// expected steps of the runs not complete, less the running ones' steps done) over the rate of
+// this session's work (`done_worked` steps in the runs it completed, plus each running one's
+// progress since it started). NaN until some work is done.
+double ensemble_eta_seconds(double elapsed, double steps_left, double done_worked,
                             const std::vector<RunShare>& running);
 
 }  // namespace unjam

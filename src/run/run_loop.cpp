@@ -251,9 +251,9 @@ void RunLoop::log_unconverged(const StepStats& st, bool captured) {
                : "");
 }
 
-std::int64_t RunLoop::expected_steps() const {
+std::int64_t expected_steps(const std::vector<Segment>& segments) {
   double steps = 0, angle = 0;
-  for (const Segment& s : protocol_.segments()) {
+  for (const Segment& s : segments) {
     if (s.kind == SegmentKind::rotate)
       steps += std::abs(s.target_deg - angle) / s.rate_deg_per_step;
     if (s.kind == SegmentKind::rotate) angle = s.target_deg;
@@ -267,7 +267,7 @@ std::int64_t RunLoop::expected_steps() const {
 RunOutcome RunLoop::run() {
   RunOutcome outcome;
   ProgressReporter progress(
-      config_.name, expected_steps(), config_.output.progress_seconds,
+      config_.name, expected_steps(protocol_.segments()), config_.output.progress_seconds,
       [this](const std::string& line) { log_->info("progress {}", line); }, options_.quiet);
   RunEvents events(config_, log_);
   double last_checkpoint = wall_seconds();

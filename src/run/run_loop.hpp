@@ -42,7 +42,6 @@ class RunLoop {
   void write_checkpoint();
   void finish(RunOutcome& outcome);
   void log_unconverged(const StepStats& st, bool captured);
-  std::int64_t expected_steps() const;
 
   RunConfig config_;
   RunPaths paths_;
@@ -64,5 +63,9 @@ class RunLoop {
 // The protocol of a run: the settle segments of its deposition first (deposition_segments) when
 // it deposits its own pile, then the segments of its protocol preset.
 std::vector<Segment> run_segments(const RunConfig& config);
+
+// An estimate of a run's length in steps, for ETAs: rotations by angle and rate, holds as set,
+// a settling 20 000 steps (it has no set length), an avalanche segment as a rotation to 25°.
+std::int64_t expected_steps(const std::vector<Segment>& segments);
 
 }  // namespace unjam

@@ -1,5 +1,6 @@
-// The ensemble's ETA (ensemble_progress.hpp): work in runs over this session's rate, a resumed
-// run counted from where its log stood when it started; and a run's fraction read from its log.
+// The ensemble's ETA (ensemble_progress.hpp): work in expected steps over this session's rate,
+// a resumed run counted from where its log stood when it started; a run's fraction read from its
+// log.
 #include "ensemble_progress.hpp"
 
 #include <gtest/gtest.h>
@@ -12,24 +13,31 @@ namespace unjam {
 namespace {
 
 TEST(EnsembleEta, FreshSessionDividesWhatIsLeftByItsRate) {
-  // 100 s: one run completed from scratch and one half done (1.5 runs' worth); of the 3 runs
-  // not complete, 2.5 runs' worth left at 1.5 runs per 100 s: 166.7 s
-  EXPECT_NEAR(ensemble_eta_seconds(100.0, 3, 1.0, {{0.0, 0.5}}), 2.5 * 100.0 / 1.5, 1e-9);
+  // runs of 1000 steps; 100 s: one completed from scratch and one half done (1500 steps); of
+  // the 3 runs not complete (3000 steps), 2500 steps left at 1500 per 100 s: 166.7 s
+  EXPECT_NEAR(ensemble_eta_seconds(100.0, 3000.0, 1000.0, {{1000.0, 0.0, 0.5}}),
+              2500.0 * 100.0 / 1500.0, 1e-9);
+}
+
+TEST(EnsembleEta, WorkIsCountedInSteps) {
+  // a deposition of 20 000 steps done in 10 s, a 7.2 M-step cycling pending: 7.2 M steps at
+  // 2000 a second, 3600 s (counting runs, 1 of 2 done in 10 s, would say 10 s)
+  EXPECT_NEAR(ensemble_eta_seconds(10.0, 7.2e6, 2e4, {}), 3600.0, 1e-9);
 }
 
 TEST(EnsembleEta, ResumedRunCountsOnlyThisSessionsProgress) {
-  // a run resumed at 50 % and now at 60 % after 100 s, one more run pending: 0.1 run per
-  // 100 s, 1.4 runs left: 1400 s (counting its earlier 50 % as this session's work would say
-  // 233 s)
-  EXPECT_NEAR(ensemble_eta_seconds(100.0, 2, 0.0, {{0.5, 0.6}}), 1400.0, 1e-9);
-  // a run completed in this session from 80 %: 0.2 run's worth of work
-  EXPECT_NEAR(ensemble_eta_seconds(100.0, 1, 0.2, {}), 500.0, 1e-9);
+  // a run of 1000 steps resumed at 50 % and now at 60 % after 100 s, one more pending: 100
+  // steps per 100 s, 1400 steps left: 1400 s (its earlier 50 % counted as this session's work
+  // would say 233 s)
+  EXPECT_NEAR(ensemble_eta_seconds(100.0, 2000.0, 0.0, {{1000.0, 0.5, 0.6}}), 1400.0, 1e-9);
+  // a run completed in this session from 80 %: 200 steps' worth of work
+  EXPECT_NEAR(ensemble_eta_seconds(100.0, 1000.0, 200.0, {}), 500.0, 1e-9);
 }
 
 TEST(EnsembleEta, UnknownUntilSomeWorkIsDone) {
   // resumed from a checkpoint behind its log's last line (45 % < 50 %): no work yet
-  EXPECT_TRUE(std::isnan(ensemble_eta_seconds(100.0, 2, 0.0, {{0.5, 0.45}})));
-  EXPECT_TRUE(std::isnan(ensemble_eta_seconds(100.0, 2, 0.0, {})));
+  EXPECT_TRUE(std::isnan(ensemble_eta_seconds(100.0, 2000.0, 0.0, {{1000.0, 0.5, 0.45}})));
+  EXPECT_TRUE(std::isnan(ensemble_eta_seconds(100.0, 2000.0, 0.0, {})));
 }
 
 TEST(RunFractionDone, TheLastProgressLineOfTheLog) {
