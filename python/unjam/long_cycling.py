@@ -52,6 +52,7 @@ SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a qua
 PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual", "phi_w_width", "phi_s_width",
              "ek_max", "holds")
 FITTED = ("c_window", "eps_v")
+WINDOW = 10  # cycles averaged at the start and at the end (window_rows)
 
 
 def per_cycle(series, finished=True):
@@ -338,8 +339,33 @@ def _amplitudes_figure(path, curves):
     plt.close(fig)
 
 
+def window_rows(protocol, n, stacked):
+    """Per quantity: each pile's mean over the first and the last WINDOW cycles and its change
+    (last − first), as mean ± std over the piles (the change's spread is free of the piles'
+    offsets, which dominate the spread of C)."""
+    count = min(WINDOW, n.size)
+    rows = []
+    for name in PER_CYCLE:
+        first = np.nanmean(stacked[name][:, :count], axis=1)
+        last = np.nanmean(stacked[name][:, -count:], axis=1)
+        row = {"protocol": protocol, "quantity": name, "window": count,
+               "last_cycle": int(n[-1])}
+        for key, values in (("first", first), ("last", last), ("change", last - first)):
+            stats = describe(values)
+            row[f"{key}_mean"], row[f"{key}_std"] = stats.mean, stats.std
+        rows.append(row)
+    return rows
+
+
+def window_lines(rows):
+    return [f"{r['protocol']} {r['quantity']}: cycles 1-{r['window']} {r['first_mean']:.5g} ± "
+            f"{r['first_std']:.2g}, last {r['window']} {r['last_mean']:.5g} ± "
+            f"{r['last_std']:.2g}, change {r['change_mean']:.4g} ± {r['change_std']:.2g}"
+            for r in rows]
+
+
 def run_study(ensembles, out):
-    lines, cycle_rows, fit_rows, curves = [], [], [], {}
+    lines, cycle_rows, fit_rows, curves, windows = [], [], [], {}, []
     for protocol, runs in long_protocols(ensembles[0]).items():
         n, stacked = protocol_tables(runs)
         means = {name: np.nanmean(stacked[name], axis=0) for name in PER_CYCLE}
@@ -357,10 +383,13 @@ def run_study(ensembles, out):
                 fits)
         curves[protocol] = (n, means, stds)
         lines += fit_lines(protocol, rows)
+        windows += window_rows(protocol, n, stacked)
     if not cycle_rows:
         raise SystemExit(f"{ensembles[0].dir}: no complete runs of {MIN_CYCLES}+ cycles")
     _amplitudes_figure(os.path.join(out, "long_cycling_amplitudes.png"), curves)
     write_rows(os.path.join(out, "long_cycling.csv"), cycle_rows)
     write_rows(os.path.join(out, "long_cycling_fits.csv"), fit_rows)
+    write_rows(os.path.join(out, "long_cycling_windows.csv"), windows)
+    lines += window_lines(windows)
     lines.append(os.path.join(out, "long_cycling.csv"))
     return lines

@@ -459,6 +459,21 @@ class CompactionFits(unittest.TestCase):
 
 
 class LongCyclingStudy(unittest.TestCase):
+    def test_first_and_last_cycles(self):
+        # 2 piles, 30 cycles, z = 3 + 0.01 n + 0.1 k: cycles 1–10 average 3.055 + 0.1 k, the
+        # last 10 (21–30) 3.255 + 0.1 k; each pile's change is 0.2 (std 0: the piles' offset
+        # cancels), the windows' spread is that of 0 and 0.1, 0.1/√2
+        n = np.arange(1, 31)
+        stacked = {name: np.zeros((2, 30)) for name in long_cycling.PER_CYCLE}
+        stacked["z"] = 3 + 0.01 * n[None, :] + 0.1 * np.arange(2)[:, None]
+        row = next(r for r in long_cycling.window_rows("p", n, stacked) if r["quantity"] == "z")
+        self.assertAlmostEqual(row["first_mean"], 3.105, places=12)
+        self.assertAlmostEqual(row["last_mean"], 3.305, places=12)
+        self.assertAlmostEqual(row["first_std"], 0.1 / math.sqrt(2), places=12)
+        self.assertAlmostEqual(row["change_mean"], 0.2, places=12)
+        self.assertAlmostEqual(row["change_std"], 0.0, places=12)
+        self.assertEqual((row["window"], row["last_cycle"]), (10, 30))
+
     def test_fits_of_the_mean_and_of_each_pile(self):
         # 3 piles of 12 cycles at 10° with ε_V = −b_k ln n at +θ_rev, b_k = 1e-3 (1 + 0.1 k):
         # each pile's log fit returns its b_k, the mean's returns 1.1e-3, the spread line
@@ -478,7 +493,8 @@ class LongCyclingStudy(unittest.TestCase):
                                                                           for k in range(3)]})
         with tempfile.TemporaryDirectory() as out:
             lines = long_cycling.run_study([ensemble], out)
-            for name in ("long_cycle10x12.png", "long_cycling_amplitudes.png"):
+            for name in ("long_cycle10x12.png", "long_cycling_amplitudes.png",
+                         "long_cycling_windows.csv"):
                 self.assertTrue(os.path.exists(os.path.join(out, name)), name)
             with open(os.path.join(out, "long_cycling_fits.csv")) as handle:
                 rows = [r for r in csv.DictReader(handle) if r["quantity"] == "eps_v"]
