@@ -25,6 +25,7 @@
 import csv
 import dataclasses
 import os
+import warnings
 from dataclasses import dataclass, field
 
 import h5py
@@ -192,7 +193,8 @@ def axial_mean_std(values):
     average to 90°, not 0°.
     """
     doubled = np.deg2rad(2.0 * values)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a column of NaN (no contacts): NaN
         reference = 0.5 * np.rad2deg(np.arctan2(np.nanmean(np.sin(doubled), axis=0),
                                                 np.nanmean(np.cos(doubled), axis=0)))
     mean_deviation, std = _nan_mean_std(wrap_axial(values - reference))

@@ -346,8 +346,8 @@ def window_rows(protocol, n, stacked):
     count = min(WINDOW, n.size)
     rows = []
     for name in PER_CYCLE:
-        first = np.nanmean(stacked[name][:, :count], axis=1)
-        last = np.nanmean(stacked[name][:, -count:], axis=1)
+        first = np.array([describe(pile).mean for pile in stacked[name][:, :count]])
+        last = np.array([describe(pile).mean for pile in stacked[name][:, -count:]])
         row = {"protocol": protocol, "quantity": name, "window": count,
                "last_cycle": int(n[-1])}
         for key, values in (("first", first), ("last", last), ("change", last - first)):
@@ -368,9 +368,9 @@ def run_study(ensembles, out):
     lines, cycle_rows, fit_rows, curves, windows = [], [], [], {}, []
     for protocol, runs in long_protocols(ensembles[0]).items():
         n, stacked = protocol_tables(runs)
-        means = {name: np.nanmean(stacked[name], axis=0) for name in PER_CYCLE}
-        stds = {name: np.array([describe(col).std for col in stacked[name].T])
-                for name in PER_CYCLE}
+        stats = {name: [describe(col) for col in stacked[name].T] for name in PER_CYCLE}
+        means = {name: np.array([c.mean for c in stats[name]]) for name in PER_CYCLE}
+        stds = {name: np.array([c.std for c in stats[name]]) for name in PER_CYCLE}
         for k, cycle in enumerate(n):
             row = {"protocol": protocol, "cycle": int(cycle), "piles": len(runs)}
             for name in PER_CYCLE:
