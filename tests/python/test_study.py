@@ -11,7 +11,7 @@ import unittest
 import numpy as np
 
 import synthetic
-from unjam import long_cycling, memory_curve, memory_fabric, single_piles, study
+from unjam import compaction_laws, long_cycling, memory_curve, memory_fabric, single_piles, study
 from unjam.columns import HOLD
 from unjam.io import Ensemble, Run
 
@@ -345,23 +345,23 @@ class ReversalSignature(unittest.TestCase):
         self.assertAlmostEqual(float(row["nu_before_mean"]), 0.11, places=5)
 
 
-class CompactionFits(unittest.TestCase):
+class CompactionLaws(unittest.TestCase):
     n = np.arange(1, 101, dtype=float)
 
     def test_log_law(self):
-        y1, b, rms = long_cycling.fit_log(self.n, 0.80 + 0.002 * np.log(self.n))
+        y1, b, rms = compaction_laws.fit_log(self.n, 0.80 + 0.002 * np.log(self.n))
         self.assertAlmostEqual(y1, 0.80, places=12)
         self.assertAlmostEqual(b, 0.002, places=12)
         self.assertLess(rms, 1e-12)
         # the halves of ln n (split at √100 = 10): the same b for a log law, b₁ and b₂ for a
         # law whose slope in ln n changes from b₁ to b₂ at n = 10
-        early, late = long_cycling.half_slopes(self.n, 0.80 + 0.002 * np.log(self.n))
+        early, late = compaction_laws.half_slopes(self.n, 0.80 + 0.002 * np.log(self.n))
         self.assertAlmostEqual(early, 0.002, places=12)
         self.assertAlmostEqual(late, 0.002, places=12)
         log_n = np.log(self.n)
         kinked = np.where(self.n <= 10, -2e-3 * log_n, -2e-3 * math.log(10)
                           - 5e-4 * (log_n - math.log(10)))
-        early, late = long_cycling.half_slopes(self.n, kinked)
+        early, late = compaction_laws.half_slopes(self.n, kinked)
         self.assertAlmostEqual(early, -2e-3, places=12)
         self.assertAlmostEqual(late, -5e-4, places=12)
 
@@ -370,7 +370,7 @@ class CompactionFits(unittest.TestCase):
         # and β to ~1e-10; the parameters come back to 0.1 % (y_∞, A to 1e-6 absolute), the
         # tolerance of a well-conditioned least-squares problem at double precision
         y = 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6)
-        y_inf, amp, tau, beta, rms = long_cycling.fit_stretched(self.n, y)
+        y_inf, amp, tau, beta, rms = compaction_laws.fit_stretched(self.n, y)
         self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
         self.assertAlmostEqual(amp, -0.01, delta=1e-6)
         self.assertAlmostEqual(tau, 7.0, delta=7e-3)
@@ -381,25 +381,25 @@ class CompactionFits(unittest.TestCase):
         # noise-free y = 0.82 − 0.01/(1 + 2 ln(1 + n/5)): back to the same tolerances as the
         # stretched exponential's (the same grid and refinements)
         y = 0.82 - 0.01 / (1 + 2.0 * np.log1p(self.n / 5.0))
-        y_inf, amp, b, tau, rms = long_cycling.fit_law(self.n, y, long_cycling.KNIGHT)
+        y_inf, amp, b, tau, rms = compaction_laws.fit_law(self.n, y, compaction_laws.KNIGHT)
         self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
         self.assertAlmostEqual(amp, -0.01, delta=1e-6)
         self.assertAlmostEqual(b, 2.0, delta=2e-3)
         self.assertAlmostEqual(tau, 5.0, delta=5e-3)
         self.assertLess(rms, 1e-7)
-        self.assertEqual(long_cycling.fit_row("c", self.n, y)["better"], "inverse log")
+        self.assertEqual(compaction_laws.fit_row("c", self.n, y)["better"], "inverse log")
 
     def test_bound_flagged(self):
         # a step at n = 50 is the limit β → ∞ of the law: the fit stops at the range's β = 2
         # and says so
-        row = long_cycling.fit_row("c", self.n, 0.81 + 0.01 * (self.n > 50))
-        self.assertEqual(row["se_beta"], long_cycling.BETA_RANGE[1])
+        row = compaction_laws.fit_row("c", self.n, 0.81 + 0.01 * (self.n > 50))
+        self.assertEqual(row["se_beta"], compaction_laws.BETA_RANGE[1])
         self.assertTrue(row["se_at_bound"])
-        self.assertFalse(long_cycling.fit_row("c", self.n, 0.82 - 0.01 * np.exp(
+        self.assertFalse(compaction_laws.fit_row("c", self.n, 0.82 - 0.01 * np.exp(
             -(self.n / 7.0) ** 0.6))["se_at_bound"])
 
     def test_better_law(self):
-        row = long_cycling.fit_row("c", self.n, 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6))
+        row = compaction_laws.fit_row("c", self.n, 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6))
         self.assertEqual(row["better"], "stretched")
 
     def test_per_cycle(self):
