@@ -25,7 +25,7 @@ import numpy as np
 TAU_RANGE = (0.1, 1e4)  # τ grid [cycles]
 KNIGHT_B_RANGE = (1e-3, 1e3)  # B grid of the inverse-log law [-]
 BETA_RANGE = (0.05, 2.0)  # β grid [-]
-GRID = 81  # points per axis of the (τ, β) grid
+GRID = 81  # points per axis of the first (p, q) grid
 REFINE = 14  # refinements of the grid around the best point ...
 SPAN = 3  # ... over ±SPAN cells of the grid before (25 points: each cell a quarter of the last)
 
@@ -96,11 +96,6 @@ def fit_law(n, y, law):
                 for a, k, r in zip(axes, (i, j), ranges)]
     return (float(y_inf[best]), float(amp[best]), float(p[i, j]), float(q[i, j]),
             float(math.sqrt(ssr[best] / n.size)))
-
-
-def fit_stretched(n, y):
-    """(y_∞, A, τ, β, rms) of y = y_∞ + A exp(−(n/τ)^β)."""
-    return fit_law(n, y, STRETCHED)
 
 
 def _within(centre, half, bounds):

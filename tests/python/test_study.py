@@ -370,7 +370,7 @@ class CompactionLaws(unittest.TestCase):
         # and β to ~1e-10; the parameters come back to 0.1 % (y_∞, A to 1e-6 absolute), the
         # tolerance of a well-conditioned least-squares problem at double precision
         y = 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6)
-        y_inf, amp, tau, beta, rms = compaction_laws.fit_stretched(self.n, y)
+        y_inf, amp, tau, beta, rms = compaction_laws.fit_law(self.n, y, compaction_laws.STRETCHED)
         self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
         self.assertAlmostEqual(amp, -0.01, delta=1e-6)
         self.assertAlmostEqual(tau, 7.0, delta=7e-3)
