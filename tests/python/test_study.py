@@ -365,28 +365,25 @@ class CompactionLaws(unittest.TestCase):
         self.assertAlmostEqual(early, -2e-3, places=12)
         self.assertAlmostEqual(late, -5e-4, places=12)
 
-    def test_stretched_exponential(self):
-        # noise-free data: the grid, refined 14 times by 4 per axis, resolves ln τ to ~1e-9
-        # and β to ~1e-10; the parameters come back to 0.1 % (y_∞, A to 1e-6 absolute), the
-        # tolerance of a well-conditioned least-squares problem at double precision
-        y = 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6)
-        y_inf, amp, tau, beta, rms = compaction_laws.fit_law(self.n, y, compaction_laws.STRETCHED)
+    def assert_recovers(self, law, y, p, q):
+        """Noise-free y = 0.82 − 0.01 e(n; p, q) fitted by `law`: the grid, refined 14 times by
+        4 per axis, resolves its axes to ~1e-9; the parameters come back to 0.1 % (y_∞, A to
+        1e-6 absolute), the tolerance of a well-conditioned least-squares problem at double
+        precision."""
+        y_inf, amp, p_fit, q_fit, rms = compaction_laws.fit_law(self.n, y, law)
         self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
         self.assertAlmostEqual(amp, -0.01, delta=1e-6)
-        self.assertAlmostEqual(tau, 7.0, delta=7e-3)
-        self.assertAlmostEqual(beta, 0.6, delta=6e-4)
+        self.assertAlmostEqual(p_fit, p, delta=1e-3 * p)
+        self.assertAlmostEqual(q_fit, q, delta=1e-3 * q)
         self.assertLess(rms, 1e-7)
 
+    def test_stretched_exponential(self):
+        y = 0.82 - 0.01 * np.exp(-(self.n / 7.0) ** 0.6)
+        self.assert_recovers(compaction_laws.STRETCHED, y, 7.0, 0.6)
+
     def test_inverse_logarithmic_law(self):
-        # noise-free y = 0.82 − 0.01/(1 + 2 ln(1 + n/5)): back to the same tolerances as the
-        # stretched exponential's (the same grid and refinements)
         y = 0.82 - 0.01 / (1 + 2.0 * np.log1p(self.n / 5.0))
-        y_inf, amp, b, tau, rms = compaction_laws.fit_law(self.n, y, compaction_laws.KNIGHT)
-        self.assertAlmostEqual(y_inf, 0.82, delta=1e-6)
-        self.assertAlmostEqual(amp, -0.01, delta=1e-6)
-        self.assertAlmostEqual(b, 2.0, delta=2e-3)
-        self.assertAlmostEqual(tau, 5.0, delta=5e-3)
-        self.assertLess(rms, 1e-7)
+        self.assert_recovers(compaction_laws.KNIGHT, y, 2.0, 5.0)
         self.assertEqual(compaction_laws.fit_row("c", self.n, y)["better"], "inverse log")
 
     def test_bound_flagged(self):
