@@ -116,7 +116,10 @@ void EnsembleProgress::started(const std::string& name, const std::filesystem::p
 void EnsembleProgress::ended(const std::string& name, const std::string& how) {
   std::lock_guard lock(mutex_);
   if (const auto it = running_.find(name); it != running_.end()) {
-    if (how == "complete") done_worked_ += steps_[name] * (1.0 - it->second.at_start);
+    // the steps it ran, not its expected length: a deposition settles long before its guess
+    if (how == "complete")
+      done_worked_ +=
+          steps_[name] * std::max(run_fraction_done(it->second.dir) - it->second.at_start, 0.0);
     running_.erase(it);
   }
   if (how != "interrupted") steps_left_ -= steps_[name];

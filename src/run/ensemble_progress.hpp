@@ -9,7 +9,9 @@
 // over the whole session: runs differ a hundredfold in length (a deposition, a θ_rev = 18°
 // cycle), so a count of runs, or a rate over the last runs alone, swings as much. A resumed run
 // counts only what it does in this session (from the fraction its log showed when it started),
-// or a resumption's first minutes would look like hours of work done.
+// or a resumption's first minutes would look like hours of work done; a completed run counts the
+// steps its log last showed, not its expected length (a deposition settles after 3000-5000 of
+// the 20 000 steps guessed: counted whole, it made the ETA of the runs after it 4-6 times short).
 #pragma once
 
 #include <chrono>
@@ -58,7 +60,7 @@ class EnsembleProgress {
     double at_start;  // fraction done when it started (a resumed run's earlier sessions)
   };
   std::map<std::string, Running> running_;
-  double done_worked_ = 0;  // steps of this session's work in the runs it completed
+  double done_worked_ = 0;  // steps this session ran in the runs it completed
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
