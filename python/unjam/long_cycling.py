@@ -73,10 +73,19 @@ def cycle_loop_width(series, column, halves):
     return loop_width(angles, [d for _, d in halves])
 
 
+def cycles_begun(run):
+    """The highest cycle number of a run's series (0 without cycles)."""
+    cycle = run.series["cycle"] if "cycle" in run.series else np.empty(0)
+    return np.nanmax(cycle) if cycle.size else 0
+
+
 def long_protocols(ensemble):
-    return {p: runs for p, runs in sorted(ensemble.by_protocol.items())
-            if runs and "cycle" in runs[0].series
-            and np.nanmax(runs[0].series["cycle"]) >= MIN_CYCLES}
+    """Per protocol, its runs that have begun cycle MIN_CYCLES (a run of --include-running
+    still in its first cycles would cut every pile's table to its length); the protocols
+    without such runs are not long cycling."""
+    long = {p: [r for r in runs if cycles_begun(r) >= MIN_CYCLES]
+            for p, runs in sorted(ensemble.by_protocol.items())}
+    return {p: runs for p, runs in long.items() if runs}
 
 
 def _figure(path, protocol, n, stacked, means, stds, fits):
@@ -232,6 +241,11 @@ def window_lines(rows):
 def run_study(ensembles, out):
     lines, cycle_rows, fit_rows, curves, windows = [], [], [], {}, []
     for protocol, runs in long_protocols(ensembles[0]).items():
+        left_out = [r.pile for r in ensembles[0].by_protocol[protocol]
+                    if cycles_begun(r) < MIN_CYCLES]
+        if left_out:
+            lines.append(f"{protocol}: piles {left_out} left out (fewer than {MIN_CYCLES} "
+                         "cycles begun)")
         n, stacked = protocol_tables(runs)
         stats = {name: [describe(col) for col in stacked[name].T] for name in PER_CYCLE}
         means = {name: np.array([c.mean for c in stats[name]]) for name in PER_CYCLE}
