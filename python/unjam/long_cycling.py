@@ -26,18 +26,25 @@ from .compaction_laws import LAWS, fit_row  # noqa: E402
 from .memory_fabric import axis_switch, loop_width  # noqa: E402
 from .study import rotation_segments, write_rows  # noqa: E402
 
-MIN_CYCLES = 3  # a protocol is "long cycling" with at least this many cycles
+MIN_CYCLES = 3  # a run is "long cycling" with at least this many whole cycles
 PER_CYCLE = ("c_window", "eps_v", "z", "lambda", "residual", "phi_w_width", "phi_s_width",
              "ek_max", "holds")
 FITTED = ("c_window", "eps_v")
 WINDOW = 10  # cycles averaged at the start and at the end (window_rows)
 
 
+def whole_cycles(series, finished=True):
+    """The cycles a series has completed: its highest cycle number, less the one under way if
+    the run is not `finished` (0 without cycles)."""
+    cycle = np.asarray(series["cycle"]) if "cycle" in series else np.empty(0)
+    return int(np.nanmax(cycle)) - (not finished) if cycle.size else 0
+
+
 def per_cycle(series, finished=True):
     """{column: array over cycles 1..M} and the cycle numbers (module docstring); the last
     cycle of an unfinished run (not `finished`) is left out: it may be partial."""
     cycle = np.asarray(series["cycle"])
-    numbers = np.arange(1, int(np.nanmax(cycle)) + (1 if finished else 0))
+    numbers = np.arange(1, whole_cycles(series, finished) + 1)
     a = paper.stress_ratio_slope(series)
     segments = rotation_segments(series)
     out = {name: np.full(numbers.size, np.nan) for name in PER_CYCLE}
@@ -73,17 +80,15 @@ def cycle_loop_width(series, column, halves):
     return loop_width(angles, [d for _, d in halves])
 
 
-def cycles_begun(run):
-    """The highest cycle number of a run's series (0 without cycles)."""
-    cycle = run.series["cycle"] if "cycle" in run.series else np.empty(0)
-    return np.nanmax(cycle) if cycle.size else 0
+def run_cycles(run):
+    return whole_cycles(run.series, run.status == "complete")
 
 
 def long_protocols(ensemble):
-    """Per protocol, its runs that have begun cycle MIN_CYCLES (a run of --include-running
+    """Per protocol, its runs of MIN_CYCLES whole cycles or more (a run of --include-running
     still in its first cycles would cut every pile's table to its length); the protocols
     without such runs are not long cycling."""
-    long = {p: [r for r in runs if cycles_begun(r) >= MIN_CYCLES]
+    long = {p: [r for r in runs if run_cycles(r) >= MIN_CYCLES]
             for p, runs in sorted(ensemble.by_protocol.items())}
     return {p: runs for p, runs in long.items() if runs}
 
@@ -242,10 +247,10 @@ def run_study(ensembles, out):
     lines, cycle_rows, fit_rows, curves, windows = [], [], [], {}, []
     for protocol, runs in long_protocols(ensembles[0]).items():
         left_out = [r.pile for r in ensembles[0].by_protocol[protocol]
-                    if cycles_begun(r) < MIN_CYCLES]
+                    if run_cycles(r) < MIN_CYCLES]
         if left_out:
             lines.append(f"{protocol}: piles {left_out} left out (fewer than {MIN_CYCLES} "
-                         "cycles begun)")
+                         "whole cycles)")
         n, stacked = protocol_tables(runs)
         stats = {name: [describe(col) for col in stacked[name].T] for name in PER_CYCLE}
         means = {name: np.array([c.mean for c in stats[name]]) for name in PER_CYCLE}

@@ -511,8 +511,9 @@ class LongCyclingStudy(unittest.TestCase):
 
 
     def test_a_run_in_its_first_cycles_is_left_out(self):
-        # --include-running: pile 1 is in its first cycle; the table of cycles is pile 0's 12
-        # (not cut to none), and the run left out is named
+        # --include-running: pile 1 is in its third cycle (2 whole cycles, fewer than
+        # MIN_CYCLES = 3); the table of cycles is pile 0's 12 (not cut to 2), and the run left
+        # out is named
         targets = [10.0, -10.0] * 12 + [10.0]
         def run(k, targets, status):
             s = switching_series(10.0, 3.0, 40.0, k, targets)
@@ -521,14 +522,14 @@ class LongCyclingStudy(unittest.TestCase):
             return Run(dir="", series=s, config_text="",
                        summary={"pile": k, "protocol": "cycle10x12", "status": status})
         ensemble = Ensemble(dir="synthetic", by_protocol={"cycle10x12": [
-            run(0, targets, "complete"), run(1, [10.0, -2.0], "unfinished")]})
+            run(0, targets, "complete"), run(1, [10.0, -10.0, 10.0, -10.0, 10.0, -2.0], "unfinished")]})
         with tempfile.TemporaryDirectory() as out:
             lines = long_cycling.run_study([ensemble], out)
             with open(os.path.join(out, "long_cycling.csv")) as handle:
                 cycles = list(csv.DictReader(handle))
         self.assertEqual([int(r["cycle"]) for r in cycles], list(range(1, 13)))
         self.assertEqual({r["piles"] for r in cycles}, {"1"})
-        self.assertEqual(lines[0], "cycle10x12: piles [1] left out (fewer than 3 cycles begun)")
+        self.assertEqual(lines[0], "cycle10x12: piles [1] left out (fewer than 3 whole cycles)")
 
 
 class StudyFiles(unittest.TestCase):
