@@ -509,7 +509,6 @@ class LongCyclingStudy(unittest.TestCase):
         self.assertIn("  log: b -0.0011 (piles -0.0011 ± 0.0001), b_early -0.0011 (piles "
                       "-0.0011 ± 0.0001), b_late -0.0011 (piles -0.0011 ± 0.0001)", lines[5])
 
-
     def test_a_run_in_its_first_cycles_is_left_out(self):
         # --include-running: pile 1 is in its third cycle (2 whole cycles, fewer than
         # MIN_CYCLES = 3); the table of cycles is pile 0's 12 (not cut to 2), and the run left
@@ -521,8 +520,9 @@ class LongCyclingStudy(unittest.TestCase):
                 s[column] = 1e-3 * np.log(np.maximum(s["cycle"], 1)) + 1e-4 * s["theta"]
             return Run(dir="", series=s, config_text="",
                        summary={"pile": k, "protocol": "cycle10x12", "status": status})
+        third_cycle = [10.0, -10.0, 10.0, -10.0, 10.0, -2.0]
         ensemble = Ensemble(dir="synthetic", by_protocol={"cycle10x12": [
-            run(0, targets, "complete"), run(1, [10.0, -10.0, 10.0, -10.0, 10.0, -2.0], "unfinished")]})
+            run(0, targets, "complete"), run(1, third_cycle, "unfinished")]})
         with tempfile.TemporaryDirectory() as out:
             lines = long_cycling.run_study([ensemble], out)
             with open(os.path.join(out, "long_cycling.csv")) as handle:
