@@ -10,7 +10,7 @@ BETA_RANGE), refined REFINE times on a grid of ±SPAN cells around the best poin
 shrinks 4× a round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost
 it). The log law's b over each half of ln n (early: n ≤ √n_max, late: n ≥ √n_max) says
 whether the compaction slows faster than logarithmically (late < early) without any fitted
-law. The law with the smallest rms residual (`better`; the two saturating laws have four
+law; the rate dy/dn over the last half of the cycles is the rate it ends at (0 at saturation). The law with the smallest rms residual (`better`; the two saturating laws have four
 parameters each, the log law two) describes the approach to saturation best; y_∞ is the
 saturated value if a saturating law wins. Parameters on the edge of the ranges (`*_at_bound`)
 mean the data do not determine the law (too few cycles, a decay within the first cycle, a
@@ -122,11 +122,20 @@ def half_slopes(n, y):
                  for h in halves)
 
 
+def late_rate(n, y):
+    """dy/dn [per cycle] over the last half of the cycles (n ≥ n_max/2), by linear least
+    squares: the rate the compaction ends at, 0 at saturation. NaN below 2 cycles."""
+    n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
+    late = n >= n[-1] / 2
+    return float(np.polyfit(n[late], y[late], 1)[0]) if np.count_nonzero(late) >= 2 else math.nan
+
+
 def fit_row(name, n, y):
     y1, b, rms_log = fit_log(n, y)
     b_early, b_late = half_slopes(n, y)
     row = {"quantity": name, "cycles": int(n.size), "log_y1": y1, "log_b": b,
-           "log_rms": rms_log, "log_b_early": b_early, "log_b_late": b_late}
+           "log_rms": rms_log, "log_b_early": b_early, "log_b_late": b_late,
+           "rate_late": late_rate(n, y)}
     rms = {"log": rms_log}
     for law in LAWS:
         y_inf, amp, p_fit, q_fit, rms[law.label] = fit_law(n, y, law)

@@ -177,6 +177,8 @@ def fit_lines(protocol, rows):
             f"{k} {mean['log_' + k]:.4g} (piles {spread['log_' + k].mean:.4g} ± "
             f"{spread['log_' + k].std:.2g})" for k in ("b", "b_early", "b_late"))
             + f", y1 {mean['log_y1']:.6g}, rms {mean['log_rms']:.2g}")
+        lines.append(f"  rate over the last half of the cycles {mean['rate_late']:.3g} a cycle "
+                     f"(piles {spread['rate_late'].mean:.3g} ± {spread['rate_late'].std:.2g})")
         for law in LAWS:
             key = law.name + "_"
             params = ", ".join(f"{k} {mean[key + k]:.4g} (piles {spread[key + k].min:.3g}.."

@@ -365,6 +365,18 @@ class CompactionLaws(unittest.TestCase):
         self.assertAlmostEqual(early, -2e-3, places=12)
         self.assertAlmostEqual(late, -5e-4, places=12)
 
+    def test_late_rate(self):
+        # over n = 50..100: a steady creep 0.80 + 3e-6 n ends at its 3e-6 a cycle; a saturated
+        # law (constant from n = 40 on) at 0; the log law 0.002 ln n at the least-squares slope
+        # of ln n on n over 50..100, between its end points' 0.002/100 and 0.002/50
+        rate = compaction_laws.late_rate
+        self.assertAlmostEqual(rate(self.n, 0.80 + 3e-6 * self.n), 3e-6, places=15)
+        self.assertAlmostEqual(rate(self.n, np.minimum(self.n, 40.0)), 0.0, places=12)
+        late = self.n >= 50
+        expected = np.polyfit(self.n[late], 0.002 * np.log(self.n[late]), 1)[0]
+        self.assertAlmostEqual(rate(self.n, 0.002 * np.log(self.n)), expected, places=15)
+        self.assertTrue(2e-5 < expected < 4e-5)
+
     def assert_recovers(self, law, y, p, q):
         """Noise-free y = 0.82 − 0.01 e(n; p, q) fitted by `law`: the grid, refined 14 times by
         4 per axis, resolves its axes to ~1e-9; the parameters come back to 0.1 % (y_∞, A to
@@ -504,10 +516,15 @@ class LongCyclingStudy(unittest.TestCase):
         for r, b in zip(rows, (-1.1e-3, -1.0e-3, -1.1e-3, -1.2e-3)):
             self.assertAlmostEqual(float(r["log_b"]), b, delta=1e-15)
             self.assertLess(float(r["log_rms"]), 1e-15)
-        self.assertEqual(lines[4], "cycle10x12 eps_v: better log (piles: log 3, stretched 0, "
+        self.assertEqual(lines[5], "cycle10x12 eps_v: better log (piles: log 3, stretched 0, "
                          "inverse log 0)")
         self.assertIn("  log: b -0.0011 (piles -0.0011 ± 0.0001), b_early -0.0011 (piles "
-                      "-0.0011 ± 0.0001), b_late -0.0011 (piles -0.0011 ± 0.0001)", lines[5])
+                      "-0.0011 ± 0.0001), b_late -0.0011 (piles -0.0011 ± 0.0001)", lines[6])
+        # the late rate: b_k times the least-squares slope s of ln n on n over cycles 6–12
+        late = np.arange(6, 13)
+        s = np.polyfit(late, np.log(late), 1)[0]
+        self.assertEqual(lines[7], f"  rate over the last half of the cycles {-1.1e-3 * s:.3g} "
+                         f"a cycle (piles {-1.1e-3 * s:.3g} ± {1e-4 * s:.2g})")
 
     def test_a_run_in_its_first_cycles_is_left_out(self):
         # --include-running: pile 1 is in its third cycle (2 whole cycles, fewer than
