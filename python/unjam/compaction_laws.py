@@ -10,8 +10,9 @@ BETA_RANGE), refined REFINE times on a grid of ±SPAN cells around the best poin
 shrinks 4× a round; ±SPAN cells follow the minimum along the curved τ–β valley where ±1 lost
 it). The log law's b over each half of ln n (early: n ≤ √n_max, late: n ≥ √n_max) says
 whether the compaction slows faster than logarithmically (late < early) without any fitted
-law; the rate dy/dn over the last half of the cycles is the rate it ends at (0 at saturation). The law with the smallest rms residual (`better`; the two saturating laws have four
-parameters each, the log law two) describes the approach to saturation best; y_∞ is the
+law; the rate dy/dn over the last half of the cycles is the rate it ends at (0 at
+saturation). The law with the smallest rms residual (`better`; the two saturating laws have
+four parameters each, the log law two) describes the approach to saturation best; y_∞ is the
 saturated value if a saturating law wins. Parameters on the edge of the ranges (`*_at_bound`)
 mean the data do not determine the law (too few cycles, a decay within the first cycle, a
 step); a τ beyond the cycles run means saturation is not reached and y_∞ is an extrapolation.
@@ -127,7 +128,9 @@ def late_rate(n, y):
     squares: the rate the compaction ends at, 0 at saturation. NaN below 2 cycles."""
     n, y = np.asarray(n, dtype=float), np.asarray(y, dtype=float)
     late = n >= n[-1] / 2
-    return float(np.polyfit(n[late], y[late], 1)[0]) if np.count_nonzero(late) >= 2 else math.nan
+    if np.count_nonzero(late) < 2:
+        return math.nan
+    return float(np.polyfit(n[late], y[late], 1)[0])
 
 
 def fit_row(name, n, y):
